@@ -1,0 +1,54 @@
+# Seaway: forward-speed time-domain 3D seakeeping (PANSHIP method) served over gRPC.
+#
+# Dependency rules (keep true; see docs/design.md):
+#
+# | target          | may use                                   | must not use                     |
+# |-----------------|-------------------------------------------|----------------------------------|
+# | seaway::core    | Eigen, Abseil status, OpenMP/threads      | gRPC, protobuf, SQLite, others   |
+# | seaway::proto   | protobuf, gRPC                            | anything of ours                 |
+# | seaway::storage | SQLite (C API), Abseil, OpenSSL (SHA-256) | core, gRPC                       |
+# | seaway::server  | core, proto, storage, gRPC                | client                           |
+# | seaway::client  | proto, gRPC                               | core, storage, server            |
+cmake_minimum_required(VERSION 3.25)
+project(seaway VERSION 0.1.0 LANGUAGES CXX)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(SEAWAY_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(SEAWAY_BUILD_TESTS "Build the test suite" ON)
+
+add_compile_options(-Wall -Wextra -Wpedantic)
+if(SEAWAY_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(Eigen3 3.4 REQUIRED CONFIG)
+find_package(absl REQUIRED CONFIG)
+find_package(Protobuf REQUIRED)          # Debian 12 ships FindProtobuf, no config file
+find_package(gRPC REQUIRED CONFIG)
+find_package(SQLite3 REQUIRED)
+find_package(OpenSSL REQUIRED)
+find_package(Threads REQUIRED)
+
+add_subdirectory(core)
+add_subdirectory(proto)
+foreach(dir storage server client)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
+    add_subdirectory(${dir})
+  endif()
+endforeach()
+
+if(SEAWAY_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED CONFIG)
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,9 @@
+# seaway::core: the physics, usable without a network or a database.
+# Sources are collected per concept folder (mesh/, later green/, bem/, waves/, motion/, analysis/).
+file(GLOB_RECURSE SEAWAY_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
+add_library(seaway_core STATIC ${SEAWAY_CORE_SOURCES})
+add_library(seaway::core ALIAS seaway_core)
+target_include_directories(seaway_core PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(seaway_core
+  PUBLIC Eigen3::Eigen absl::status absl::statusor absl::strings absl::str_format
+  PRIVATE Threads::Threads)

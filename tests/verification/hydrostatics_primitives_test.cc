@@ -1,0 +1,77 @@
+// Hydrostatics of the parametric test bodies against their closed forms, and convergence
+// under mesh refinement.
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "core/mesh/hydrostatics.h"
+#include "core/mesh/parametric/primitives.h"
+
+namespace seaway::mesh {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+// Flat panels on plane faces are exact: only round-off remains.
+constexpr double kExactTolerance = 1e-10;
+// A 2400-panel hemisphere inscribes the sphere; the chordal volume deficit is O(h^2), about
+// 0.3% at this resolution (measured 0.27%). 0.5% bounds it.
+constexpr double kHemisphere2400Tolerance = 5e-3;
+
+TEST(HydrostaticsPrimitivesTest, BoxBargeMatchesClosedForm) {
+  const double L = 12.0, B = 4.0, T = 1.5;
+  auto mesh = MakeBoxBarge({L, B, T, 400});
+  ASSERT_TRUE(mesh.ok()) << mesh.status();
+  auto h = ComputeHydrostatics(*mesh, {}, std::nullopt);
+  ASSERT_TRUE(h.ok()) << h.status();
+  const double V = L * B * T;
+  EXPECT_NEAR(h->volume_m3, V, kExactTolerance * V);
+  EXPECT_NEAR(h->centre_of_buoyancy_m.z(), -T / 2, kExactTolerance * T);
+  EXPECT_NEAR(h->centre_of_buoyancy_m.x(), 0.0, kExactTolerance * L);
+  EXPECT_NEAR(h->waterplane_area_m2, L * B, kExactTolerance * L * B);
+  EXPECT_NEAR(h->wetted_area_m2, L * B + 2 * L * T + 2 * B * T, kExactTolerance * L * B);
+  EXPECT_NEAR(h->waterplane_it_m4, L * B * B * B / 12, kExactTolerance * L * B * B * B);
+  EXPECT_NEAR(h->waterplane_il_m4, B * L * L * L / 12, kExactTolerance * B * L * L * L);
+  EXPECT_NEAR(h->bm_t_m, B * B / (12 * T), kExactTolerance * B);
+  // G assumed on the waterplane: GM_T = -T/2 + B^2 / (12 T).
+  EXPECT_NEAR(h->gm_t_m, -T / 2 + B * B / (12 * T), kExactTolerance * B);
+  const double rho_g = 1025.0 * 9.81;
+  EXPECT_NEAR(h->restoring(2, 2), rho_g * L * B, kExactTolerance * rho_g * L * B);
+  EXPECT_NEAR(h->restoring(3, 3), rho_g * (L * B * B * B / 12 - V * T / 2),
+              kExactTolerance * rho_g * L * B * B * B);
+}
+
+TEST(HydrostaticsPrimitivesTest, CylinderVolumeEstimatesAgree) {
+  auto mesh = MakeVerticalCylinder({2.0, 3.0, 800});
+  ASSERT_TRUE(mesh.ok()) << mesh.status();
+  auto h = ComputeHydrostatics(*mesh, {}, std::nullopt);
+  ASSERT_TRUE(h.ok()) << h.status();
+  const Eigen::Vector3d& e = h->volume_estimates_m3;
+  EXPECT_NEAR(e.x(), e.z(), 1e-12 * e.z());
+  EXPECT_NEAR(e.y(), e.z(), 1e-12 * e.z());
+}
+
+TEST(HydrostaticsPrimitivesTest, HemisphereConvergesToClosedForm) {
+  const double R = 1.0;
+  const double V = 2.0 / 3.0 * kPi * R * R * R;
+  double previous_error = 1.0;
+  for (int panels : {150, 600, 2400}) {
+    auto mesh = MakeHemisphere({R, panels});
+    ASSERT_TRUE(mesh.ok()) << mesh.status();
+    auto h = ComputeHydrostatics(*mesh, {}, std::nullopt);
+    ASSERT_TRUE(h.ok()) << h.status();
+    const double error = std::abs(h->volume_m3 - V) / V;
+    // O(h^2): each 4x refinement divides the error by about 4; demand at least 3.
+    EXPECT_LT(error, previous_error / 3.0) << panels << " panels";
+    previous_error = error;
+    if (panels == 2400) {
+      EXPECT_LT(error, kHemisphere2400Tolerance);
+      EXPECT_NEAR(h->centre_of_buoyancy_m.z(), -3.0 * R / 8.0, kHemisphere2400Tolerance * R);
+      EXPECT_NEAR(h->waterplane_area_m2, kPi * R * R, kHemisphere2400Tolerance * kPi);
+      // The metacentre of a floating hemisphere is at its centre: KM = VCB + BM = 0.
+      EXPECT_NEAR(h->centre_of_buoyancy_m.z() + h->bm_t_m, 0.0, kHemisphere2400Tolerance);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace seaway::mesh
