@@ -1,5 +1,7 @@
-# seaway::proto: generated C++ for proto/seaway/v1/*.proto (messages and gRPC stubs).
-file(GLOB SEAWAY_PROTOS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/seaway/v1/*.proto)
+# seaway::proto: generated C++ for proto/seaway/v1/*.proto and the standard health protocol
+# (messages and gRPC stubs).
+file(GLOB SEAWAY_PROTOS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/seaway/v1/*.proto
+     ${CMAKE_CURRENT_SOURCE_DIR}/grpc/health/v1/*.proto)
 set(SEAWAY_PROTO_OUT ${CMAKE_CURRENT_BINARY_DIR}/gen)
 file(MAKE_DIRECTORY ${SEAWAY_PROTO_OUT})
 find_program(SEAWAY_GRPC_CPP_PLUGIN grpc_cpp_plugin REQUIRED)

@@ -1,0 +1,91 @@
+// seaway: the command-line client of seaway-server.
+#include <grpcpp/grpcpp.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "absl/strings/str_format.h"
+#include "client/cli_args.h"
+#include "client/hull_commands.h"
+#include "client/usage.h"
+
+namespace {
+
+constexpr int kExitError = 1;
+constexpr int kExitUsage = 2;
+constexpr int kMaxMessageBytes = 512 << 20;
+
+const char* CodeName(absl::StatusCode code) {
+  static const std::string names[] = {
+      "OK",       "CANCELLED", "UNKNOWN",        "INVALID_ARGUMENT",    "DEADLINE_EXCEEDED",
+      "NOT_FOUND", "ALREADY_EXISTS", "PERMISSION_DENIED", "RESOURCE_EXHAUSTED",
+      "FAILED_PRECONDITION", "ABORTED", "OUT_OF_RANGE", "UNIMPLEMENTED", "INTERNAL",
+      "UNAVAILABLE", "DATA_LOSS", "UNAUTHENTICATED"};
+  const int c = static_cast<int>(code);
+  return (c >= 0 && c <= 16) ? names[c].c_str() : "UNKNOWN";
+}
+
+int Report(const absl::Status& status) {
+  std::fprintf(stderr, "seaway: error: %s: %.*s\n", CodeName(status.code()),
+               static_cast<int>(status.message().size()), status.message().data());
+  return kExitError;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace seaway::client;
+  const std::set<std::string> value_flags = {
+      "--server", "--timeout", "--mesh", "--format", "--scale", "--builtin", "--mass", "--lcg",
+      "--tcg",    "--vcg",     "--kg",   "--gyradius", "--rho", "--gravity", "--out"};
+  const std::set<std::string> switch_flags = {"--json", "--help", "-h"};
+  absl::StatusOr<ParsedArgs> args =
+      ParseArgs(std::vector<std::string>(argv + 1, argv + argc), value_flags, switch_flags);
+  if (!args.ok()) {
+    std::fprintf(stderr, "seaway: %.*s\n", static_cast<int>(args.status().message().size()),
+                 args.status().message().data());
+    return kExitUsage;
+  }
+  if (args->Has("--help") || args->Has("-h") || args->positional.empty()) {
+    std::cout << MainUsage();
+    return args->positional.empty() && !args->Has("--help") && !args->Has("-h") ? kExitUsage : 0;
+  }
+
+  CommandContext context;
+  const char* env_server = std::getenv("SEAWAY_SERVER");
+  context.server = args->Value("--server").value_or(
+      env_server != nullptr && *env_server != '\0' ? env_server : "127.0.0.1:50051");
+  context.json = args->Has("--json");
+  if (auto timeout = args->Value("--timeout")) {
+    absl::StatusOr<double> t = ParseNumber("--timeout", *timeout);
+    if (!t.ok() || *t <= 0.0 || *t > 86400.0) {
+      std::fprintf(stderr, "seaway: --timeout = '%s': expected seconds in (0, 86400]\n",
+                   timeout->c_str());
+      return kExitUsage;
+    }
+    context.timeout_s = *t;
+  }
+  grpc::ChannelArguments channel_args;
+  channel_args.SetMaxReceiveMessageSize(kMaxMessageBytes);
+  channel_args.SetMaxSendMessageSize(kMaxMessageBytes);
+  context.channel = grpc::CreateCustomChannel(context.server, grpc::InsecureChannelCredentials(),
+                                              channel_args);
+
+  ParsedArgs rest = *args;
+  const std::string command = rest.positional.front();
+  rest.positional.erase(rest.positional.begin());
+  absl::Status status;
+  if (command == "hull") {
+    status = RunHullCommand(context, rest);
+  } else if (command == "health") {
+    status = RunHealthCommand(context);
+  } else {
+    std::fprintf(stderr, "seaway: unknown command '%s' (allowed: hull, health; see --help)\n",
+                 command.c_str());
+    return kExitUsage;
+  }
+  return status.ok() ? 0 : Report(status);
+}

@@ -1,0 +1,54 @@
+#include "client/usage.h"
+
+namespace seaway::client {
+
+std::string MainUsage() {
+  return R"(usage: seaway [--server HOST:PORT] [--json] [--timeout SECONDS] COMMAND ...
+
+Client of seaway-server. The server address comes from --server, else $SEAWAY_SERVER,
+else 127.0.0.1:50051. --json prints machine-readable JSON instead of tables.
+
+Commands:
+  hull add NAME (--mesh FILE [--format gdf|nemoh|stl] [--scale S] | --builtin SPEC)
+           [--mass KG] [--lcg X] [--tcg Y] [--vcg Z | --kg KG] [--gyradius KXX,KYY,KZZ]
+           [--rho KG_M3] [--gravity M_S2]
+      Registers a hull and prints its hydrostatics. The same mesh with the same settings
+      gives the same id (registering again changes nothing).
+      --mesh FILE     the mean wetted hull (z <= 0, normals into the fluid); the format is
+                      guessed from the extension (.gdf, .dat = nemoh, .stl) unless --format
+      --scale S       multiply the mesh coordinates by S (e.g. 0.001 for millimetres)
+      --mass KG       mass in kg (default: rho x displaced volume, free floating)
+      --lcg/--tcg X   centre of gravity x, y in the mesh frame, m (default: LCB, TCB)
+      --vcg Z         centre of gravity z in the mesh frame, m (negative below the waterline)
+      --kg KG         centre of gravity height above the keel, m (instead of --vcg)
+      --gyradius K    radii of gyration about G, m, as kxx,kyy,kzz
+      --rho, --gravity  water density (default 1025) and gravity (default 9.81)
+  hull list                      one line per stored hull
+  hull show ID                   the hull's dimensions, hydrostatics and restoring matrix
+  hull export ID --format gdf|vtk|vtp --out FILE
+                                 the wetted mesh, for other codes or ParaView
+  hull delete ID                 removes the hull
+  health                         asks the server whether it is serving
+IDs: the full id or a unique prefix of at least 8 characters.
+
+Built-in hulls (--builtin SPEC), SPEC = NAME[:KEY=VALUE[,KEY=VALUE]...]:
+  hemisphere:radius=R,panels=N                floating hemisphere (defaults R 1 m, N 600)
+  cylinder:radius=R,draft=T,panels=N          vertical circular cylinder
+  box:length=L,beam=B,draft=T,panels=N        rectangular box barge
+  wigley:model=I|II|III|IV|classic,length=L,panels=N,freeboard=F
+                                              Wigley hulls of Journee (1992), and the
+                                              classic parabolic Wigley
+  phf:panels=N,freeboard=F                    fast transom monohull "PHF" (Enlarged Ship
+                                              Concept), de Jong & van Walree (2009), Table 1
+  axe:panels=N,freeboard=F                    the same with the Axe Bow
+  Lengths in metres; N is the target panel count on the full wetted hull. Names and keys are
+  case-insensitive; omitted keys take their defaults, e.g. "wigley:model=III,panels=800",
+  "hemisphere:radius=1,panels=600", "phf", "axe".
+
+Conventions: SI units; x forward, y to port, z up, z = 0 the calm waterline; rotations
+right-handed (positive pitch = bow down).
+Errors print one line "seaway: error: CODE: message" and exit with status 1 (2 for usage).
+)";
+}
+
+}  // namespace seaway::client

@@ -1,0 +1,112 @@
+// seaway-server: serves the Seaway API until SIGTERM or SIGINT.
+#include <grpcpp/grpcpp.h>
+#include <grpcpp/health_check_service_interface.h>
+#include <signal.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <string>
+#include <system_error>
+#include <thread>
+#include <vector>
+
+#include "absl/strings/str_format.h"
+#include "server/hull_service.h"
+#include "server/request_log.h"
+#include "server/server_options.h"
+#include "storage/database.h"
+
+namespace {
+
+int Fail(const std::string& message) {
+  std::fprintf(stderr, "seaway-server: error: %s\n", message.c_str());
+  return 1;
+}
+
+bool IsLoopback(const std::string& listen) {
+  const std::string host = listen.substr(0, listen.rfind(':'));
+  return host == "127.0.0.1" || host == "localhost" || host == "[::1]" ||
+         host.rfind("127.", 0) == 0;
+}
+
+absl::Status WritePortFile(const std::string& path, int port) {
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::trunc);
+    out << port << "\n";
+    if (!out) return absl::UnavailableError("cannot write --port-file " + tmp);
+  }
+  std::error_code ec;
+  std::filesystem::rename(tmp, path, ec);
+  if (ec) return absl::UnavailableError("cannot write --port-file " + path + ": " + ec.message());
+  return absl::OkStatus();
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace seaway::server;
+  absl::StatusOr<ServerOptions> options =
+      ParseServerOptions(std::vector<std::string>(argv + 1, argv + argc));
+  if (!options.ok()) return Fail(std::string(options.status().message()));
+  if (options->help) {
+    std::fputs(ServerUsage().c_str(), stdout);
+    return 0;
+  }
+
+  // Block the stop signals in every thread; one thread waits for them with sigwait.
+  sigset_t stop_signals;
+  sigemptyset(&stop_signals);
+  sigaddset(&stop_signals, SIGTERM);
+  sigaddset(&stop_signals, SIGINT);
+  pthread_sigmask(SIG_BLOCK, &stop_signals, nullptr);
+
+  std::error_code ec;
+  std::filesystem::create_directories(options->data_dir, ec);
+  if (ec) return Fail("cannot create --data-dir " + options->data_dir + ": " + ec.message());
+  const std::string db_path = (std::filesystem::path(options->data_dir) / "seaway.sqlite").string();
+  auto database = seaway::storage::Database::Open(db_path);
+  if (!database.ok()) return Fail(std::string(database.status().message()));
+  seaway::storage::HullStore store(database->get());
+  HullRegistry registry(&store, options->limits);
+  HullServiceImpl hull_service(&registry);
+
+  grpc::EnableDefaultHealthCheckService(true);
+  grpc::ServerBuilder builder;
+  int port = 0;
+  builder.AddListeningPort(options->listen, grpc::InsecureServerCredentials(), &port);
+  builder.SetMaxReceiveMessageSize(static_cast<int>(options->limits.max_mesh_bytes + (1 << 20)));
+  builder.RegisterService(&hull_service);
+  std::unique_ptr<grpc::Server> server = builder.BuildAndStart();
+  if (server == nullptr || port == 0) {
+    return Fail("cannot listen on " + options->listen + " (address in use or not local?)");
+  }
+  server->GetHealthCheckService()->SetServingStatus(true);
+  if (!options->port_file.empty()) {
+    if (absl::Status s = WritePortFile(options->port_file, port); !s.ok()) {
+      server->Shutdown();
+      return Fail(std::string(s.message()));
+    }
+  }
+  const std::string host = options->listen.substr(0, options->listen.rfind(':'));
+  LogLine(absl::StrFormat("listening on %s:%d, data %s (schema v%d)", host, port, db_path,
+                          (*database)->schema_version()));
+  if (!IsLoopback(options->listen)) {
+    LogLine("warning: listening beyond loopback without TLS or authentication");
+  }
+
+  std::thread stopper([&server, &stop_signals] {
+    int signal_number = 0;
+    sigwait(&stop_signals, &signal_number);
+    LogLine(absl::StrFormat("received %s, shutting down", strsignal(signal_number)));
+    server->GetHealthCheckService()->SetServingStatus(false);
+    server->Shutdown(std::chrono::system_clock::now() + std::chrono::seconds(10));
+  });
+  server->Wait();
+  stopper.join();
+  LogLine("stopped");
+  return 0;
+}

@@ -1,0 +1,82 @@
+#include "server/server_options.h"
+
+#include "absl/strings/numbers.h"
+#include "absl/strings/str_format.h"
+#include "absl/strings/string_view.h"
+
+namespace seaway::server {
+namespace {
+
+absl::StatusOr<std::int64_t> ParseInt(const std::string& flag, const std::string& value,
+                                      std::int64_t min, std::int64_t max) {
+  std::int64_t v = 0;
+  if (!absl::SimpleAtoi(value, &v) || v < min || v > max) {
+    return absl::InvalidArgumentError(
+        absl::StrFormat("%s = '%s': expected an integer in [%d, %d]", flag, value, min, max));
+  }
+  return v;
+}
+
+}  // namespace
+
+std::string ServerUsage() {
+  return R"(usage: seaway-server [--listen HOST:PORT] [--data-dir DIR] [--port-file FILE]
+                     [--max-mesh-mib N] [--max-panels N]
+
+Serves Seaway's gRPC API (seaway.v1.HullService and grpc.health.v1.Health).
+  --listen HOST:PORT  address to listen on (default 127.0.0.1:50051; port 0 = any free port).
+                      The server has no TLS or authentication yet: keep it on loopback.
+  --data-dir DIR      data directory, created if absent; holds seaway.sqlite (default ./seaway-data)
+  --port-file FILE    write the bound port number to FILE once serving
+  --max-mesh-mib N    largest uploaded mesh file, MiB (default 64, 1..1024)
+  --max-panels N      most panels in a wetted mesh (default 200000, 8..2000000)
+Stops cleanly on SIGTERM or SIGINT; everything stored is kept across restarts.
+)";
+}
+
+absl::StatusOr<ServerOptions> ParseServerOptions(const std::vector<std::string>& args) {
+  ServerOptions options;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string& flag = args[i];
+    if (flag == "--help" || flag == "-h") {
+      options.help = true;
+      continue;
+    }
+    if (i + 1 >= args.size()) {
+      if (flag.rfind("--", 0) == 0) {
+        return absl::InvalidArgumentError(absl::StrFormat("%s needs a value", flag));
+      }
+      return absl::InvalidArgumentError(absl::StrFormat("unknown argument '%s'", flag));
+    }
+    const std::string& value = args[++i];
+    if (flag == "--listen") {
+      const std::size_t colon = value.rfind(':');
+      if (colon == std::string::npos || colon == 0) {
+        return absl::InvalidArgumentError(
+            absl::StrFormat("--listen = '%s': expected HOST:PORT", value));
+      }
+      auto port = ParseInt("--listen port", value.substr(colon + 1), 0, 65535);
+      if (!port.ok()) return port.status();
+      options.listen = value;
+    } else if (flag == "--data-dir") {
+      if (value.empty()) return absl::InvalidArgumentError("--data-dir: empty path");
+      options.data_dir = value;
+    } else if (flag == "--port-file") {
+      options.port_file = value;
+    } else if (flag == "--max-mesh-mib") {
+      auto mib = ParseInt(flag, value, 1, 1024);
+      if (!mib.ok()) return mib.status();
+      options.limits.max_mesh_bytes = *mib << 20;
+    } else if (flag == "--max-panels") {
+      auto panels = ParseInt(flag, value, 8, 2000000);
+      if (!panels.ok()) return panels.status();
+      options.limits.max_panels = static_cast<int>(*panels);
+    } else {
+      return absl::InvalidArgumentError(
+          absl::StrFormat("unknown flag '%s' (see seaway-server --help)", flag));
+    }
+  }
+  return options;
+}
+
+}  // namespace seaway::server

@@ -1,0 +1,25 @@
+#pragma once
+// Command-line options of seaway-server.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "absl/status/statusor.h"
+#include "server/hull_registry.h"
+
+namespace seaway::server {
+
+struct ServerOptions {
+  std::string listen = "127.0.0.1:50051";  // HOST:PORT; port 0 picks a free port
+  std::string data_dir = "seaway-data";    // holds seaway.sqlite (created if absent)
+  std::string port_file;                   // if set, the bound port is written there
+  HullLimits limits;
+  bool help = false;
+};
+
+// Parses argv[1..]; errors name the flag and what it accepts.
+absl::StatusOr<ServerOptions> ParseServerOptions(const std::vector<std::string>& args);
+std::string ServerUsage();
+
+}  // namespace seaway::server
