@@ -1,0 +1,49 @@
+# Helpers for integration tests: start/stop a real seaway-server on a free loopback port with
+# its own temporary data directory. Source this file; it defines start_server, stop_server,
+# fail, and expects SERVER_BIN, CLIENT_BIN and WORK to be set.
+
+fail() {
+  echo "FAIL: $*" >&2
+  if [ -f "$WORK/server.log" ]; then
+    echo "--- server log ---" >&2
+    tail -n 30 "$WORK/server.log" >&2
+  fi
+  exit 1
+}
+
+# start_server DATA_DIR: starts the server, waits until it answers health checks.
+start_server() {
+  local data_dir=$1
+  rm -f "$WORK/port"
+  "$SERVER_BIN" --listen 127.0.0.1:0 --data-dir "$data_dir" --port-file "$WORK/port" \
+    >>"$WORK/server.log" 2>&1 &
+  SERVER_PID=$!
+  for _ in $(seq 1 100); do
+    if [ -s "$WORK/port" ]; then break; fi
+    if ! kill -0 "$SERVER_PID" 2>/dev/null; then fail "server exited at start"; fi
+    sleep 0.1
+  done
+  [ -s "$WORK/port" ] || fail "server did not write its port within 10 s"
+  export SEAWAY_SERVER="127.0.0.1:$(cat "$WORK/port")"
+  for _ in $(seq 1 50); do
+    if "$CLIENT_BIN" --timeout 2 health >/dev/null 2>&1; then return 0; fi
+    sleep 0.1
+  done
+  fail "server at $SEAWAY_SERVER never reported SERVING"
+}
+
+# stop_server: SIGTERM, then expects a clean exit (status 0) within 15 s.
+stop_server() {
+  kill -TERM "$SERVER_PID"
+  for _ in $(seq 1 150); do
+    if ! kill -0 "$SERVER_PID" 2>/dev/null; then break; fi
+    sleep 0.1
+  done
+  if kill -0 "$SERVER_PID" 2>/dev/null; then
+    kill -KILL "$SERVER_PID"
+    fail "server ignored SIGTERM for 15 s"
+  fi
+  wait "$SERVER_PID"
+  local rc=$?
+  [ "$rc" -eq 0 ] || fail "server exited with status $rc after SIGTERM"
+}
