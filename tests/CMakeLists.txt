@@ -1,28 +1,27 @@
 # Test suite. One executable per *_test.cc; the folder gives the CTest label:
-#   unit/          fast checks of one unit
+#   unit/          fast checks of one unit (unit/server: the server's logic without gRPC)
 #   verification/  against analytic solutions and published data (tests/data/reference)
 #   integration/   real seaway-server on loopback with a real SQLite file (shell drivers)
 include(GoogleTest)
 
 set(SEAWAY_TEST_DATA_DIR ${CMAKE_CURRENT_SOURCE_DIR}/data)
 
+# seaway_add_gtests(FOLDER LABEL LIBRARIES...): one test executable per FOLDER/*_test.cc.
 function(seaway_add_gtests folder label)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*_test.cc)
   foreach(source ${sources})
     get_filename_component(name ${source} NAME_WE)
     add_executable(${name} ${source})
-    target_link_libraries(${name} PRIVATE seaway::core GTest::gtest_main GTest::gmock SQLite::SQLite3)
-    if(TARGET seaway::storage)
-      target_link_libraries(${name} PRIVATE seaway::storage)
-    endif()
+    target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest_main GTest::gmock)
     target_compile_definitions(${name} PRIVATE SEAWAY_TEST_DATA_DIR="${SEAWAY_TEST_DATA_DIR}")
     set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
     gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
   endforeach()
 endfunction()
 
-seaway_add_gtests(unit unit)
-seaway_add_gtests(verification verification)
+seaway_add_gtests(unit unit seaway::core seaway::storage SQLite::SQLite3)
+seaway_add_gtests(unit/server unit seaway::server)
+seaway_add_gtests(verification verification seaway::core)
 
 file(GLOB integration_scripts CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/integration/*_test.sh)
 foreach(script ${integration_scripts})

@@ -40,6 +40,27 @@ TEST(HydrostaticsPrimitivesTest, BoxBargeMatchesClosedForm) {
               kExactTolerance * rho_g * L * B * B * B);
 }
 
+TEST(HydrostaticsPrimitivesTest, CylinderMatchesInscribedPrismExactly) {
+  const double R = 2.0, T = 3.0;
+  auto mesh = MakeVerticalCylinder({R, T, 800});
+  ASSERT_TRUE(mesh.ok()) << mesh.status();
+  auto h = ComputeHydrostatics(*mesh, {}, std::nullopt);
+  ASSERT_TRUE(h.ok()) << h.status();
+  // The half mesh has n + 1 waterline vertices at azimuths k pi / n: the full section is the
+  // inscribed regular 2n-gon of area n R^2 sin(pi / n), exact for flat panels.
+  int waterline_vertices = 0;
+  for (const Eigen::Vector3d& v : mesh->vertices()) waterline_vertices += v.z() == 0.0;
+  const int n = waterline_vertices - 1;
+  ASSERT_GE(n, 8);
+  const double section = n * R * R * std::sin(kPi / n);
+  EXPECT_NEAR(h->volume_m3, section * T, kExactTolerance * section * T);
+  EXPECT_NEAR(h->waterplane_area_m2, section, kExactTolerance * section);
+  EXPECT_NEAR(h->centre_of_buoyancy_m.z(), -T / 2, kExactTolerance * T);
+  // And the polygon converges to the circle: within 1% at this resolution (n >= 8 gives
+  // 1 - sin(pi/n) n / pi <= 2.6%; measured n here is larger).
+  EXPECT_NEAR(h->volume_m3, kPi * R * R * T, 0.01 * kPi * R * R * T);
+}
+
 TEST(HydrostaticsPrimitivesTest, CylinderVolumeEstimatesAgree) {
   auto mesh = MakeVerticalCylinder({2.0, 3.0, 800});
   ASSERT_TRUE(mesh.ok()) << mesh.status();
