@@ -206,20 +206,22 @@ absl::Status Export(const CommandContext& context, const ParsedArgs& args,
                     v1::HullService::Stub& stub) {
   if (args.positional.size() != 2 || !args.Has("--format") || !args.Has("--out")) {
     return absl::InvalidArgumentError(
-        "usage: seaway hull export ID --format gdf|vtk|vtp --out FILE");
+        "usage: seaway hull export ID --format gdf|nemoh|vtk|vtp --out FILE");
   }
   const std::string format = absl::AsciiStrToLower(*args.Value("--format"));
   v1::ExportHullRequest request;
   request.set_id(args.positional[1]);
   if (format == "gdf") {
     request.set_format(v1::MESH_FORMAT_GDF);
+  } else if (format == "nemoh") {
+    request.set_format(v1::MESH_FORMAT_NEMOH);
   } else if (format == "vtk") {
     request.set_format(v1::MESH_FORMAT_VTK);
   } else if (format == "vtp") {
     request.set_format(v1::MESH_FORMAT_VTP);
   } else {
     return absl::InvalidArgumentError(
-        absl::StrFormat("--format = '%s': allowed gdf, vtk, vtp", format));
+        absl::StrFormat("--format = '%s': allowed gdf, nemoh, vtk, vtp", format));
   }
   grpc::ClientContext rpc;
   SetDeadline(rpc, context);

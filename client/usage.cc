@@ -25,8 +25,8 @@ Commands:
       --rho, --gravity  water density (default 1025) and gravity (default 9.81)
   hull list                      one line per stored hull
   hull show ID                   the hull's dimensions, hydrostatics and restoring matrix
-  hull export ID --format gdf|vtk|vtp --out FILE
-                                 the wetted mesh, for other codes or ParaView
+  hull export ID --format gdf|nemoh|vtk|vtp --out FILE
+                                 the wetted mesh, for other codes (GDF, Nemoh) or ParaView
   hull delete ID                 removes the hull
   health                         asks the server whether it is serving
 IDs: the full id or a unique prefix of at least 8 characters.

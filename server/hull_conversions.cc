@@ -57,8 +57,7 @@ absl::StatusOr<mesh::MeshFileFormat> FromProto(v1::MeshFormat format, bool for_e
     case v1::MESH_FORMAT_GDF:
       return mesh::MeshFileFormat::kGdf;
     case v1::MESH_FORMAT_NEMOH:
-      if (!for_export) return mesh::MeshFileFormat::kNemoh;
-      break;
+      return mesh::MeshFileFormat::kNemoh;
     case v1::MESH_FORMAT_STL:
       if (!for_export) return mesh::MeshFileFormat::kStl;
       break;
@@ -73,7 +72,7 @@ absl::StatusOr<mesh::MeshFileFormat> FromProto(v1::MeshFormat format, bool for_e
   }
   return absl::InvalidArgumentError(absl::StrFormat(
       "format = %s: allowed %s", v1::MeshFormat_Name(format),
-      for_export ? "GDF, VTK, VTP for export" : "GDF, NEMOH, STL for upload"));
+      for_export ? "GDF, NEMOH, VTK, VTP for export" : "GDF, NEMOH, STL for upload"));
 }
 
 absl::StatusOr<mesh::HydrostaticsOptions> ResolveEnvironment(const v1::Environment& env) {

@@ -14,8 +14,8 @@ namespace seaway::server {
 void ToProto(const mesh::Hydrostatics& h, v1::Hydrostatics* out);
 void ToProto(const mesh::MainDimensions& d, double lcb_m, v1::Particulars* out);
 
-// Wire mesh format -> core file format. `for_export` admits VTK/VTP and refuses STL/NEMOH
-// (which Seaway reads but does not write); otherwise GDF, NEMOH and STL are admitted.
+// Wire mesh format -> core file format. For export: GDF, NEMOH, VTK, VTP (STL is read but not
+// written: it cannot carry the symmetry flag). For upload: GDF, NEMOH, STL.
 absl::StatusOr<mesh::MeshFileFormat> FromProto(v1::MeshFormat format, bool for_export);
 
 // Environment with defaults filled in (0 -> 1025 kg/m^3, 9.81 m/s^2), validated.

@@ -88,7 +88,7 @@ absl::StatusOr<HullSource> BuildSource(const v1::RegisterHullRequest& request,
           mesh::ReadMesh(*format, upload.data(), file, scale);
       if (!surface.ok()) return surface.status();
       return HullSource{std::move(*surface),
-                        absl::StrCat("mesh:", mesh::FormatName(*format), ":", file),
+                        absl::StrCat("mesh:", std::string(mesh::MeshFileFormatName(*format)), ":", file),
                         std::nullopt};
     }
     default:
@@ -308,7 +308,7 @@ absl::StatusOr<v1::ExportHullResponse> HullRegistry::Export(
   for (char c : record->name) {
     stem.push_back(absl::ascii_isalnum(static_cast<unsigned char>(c)) ? c : '_');
   }
-  response.set_suggested_name(absl::StrCat(stem, ".", mesh::FormatName(*format)));
+  response.set_suggested_name(absl::StrCat(stem, ".", std::string(mesh::MeshFileFormatName(*format))));
   return response;
 }
 

@@ -24,7 +24,7 @@ grpc::Status RequestLog::Done(const grpc::Status& status, std::string_view detai
   const std::string peer = context_ != nullptr ? context_->peer() : "-";
   std::string line = absl::StrFormat("%s %s %s %.1fms", method_, peer, code_name, ms);
   if (!status.ok()) absl::StrAppend(&line, " ", status.error_message());
-  if (!detail.empty()) absl::StrAppend(&line, " ", detail);
+  if (!detail.empty()) absl::StrAppend(&line, " ", std::string(detail));
   LogLine(line);
   return status;
 }

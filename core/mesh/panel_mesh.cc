@@ -2,7 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
-#include <map>
+#include <unordered_map>
 #include <tuple>
 #include <utility>
 
@@ -59,6 +59,13 @@ PanelMesh PanelMesh::Mirrored() const {
   std::vector<Eigen::Vector3d> vertices = vertices_;
   std::vector<Panel> panels = panels_;
   std::vector<Edge> transom = transom_edge_;
+  // A vertex within kOnPlaneFraction of the mesh size from a symmetry plane lies on it (a
+  // generator's R sin(pi) is 1e-16, not 0): it is snapped to the plane and shared by both
+  // halves, so the mirrored surface has no seam.
+  constexpr double kOnPlaneFraction = 1e-10;
+  double size = 0.0;
+  for (const Eigen::Vector3d& v : vertices) size = std::max(size, v.cwiseAbs().maxCoeff());
+  const double on_plane = kOnPlaneFraction * size;
   // Mirror about one plane at a time: axis 0 (x = 0) then axis 1 (y = 0).
   for (int axis = 0; axis < 2; ++axis) {
     const bool active = axis == 0 ? symmetry_.about_x0 : symmetry_.about_y0;
@@ -66,7 +73,8 @@ PanelMesh PanelMesh::Mirrored() const {
     const std::size_t n_vertices = vertices.size();
     std::vector<std::int32_t> image(n_vertices);
     for (std::size_t v = 0; v < n_vertices; ++v) {
-      if (vertices[v][axis] == 0.0) {
+      if (std::abs(vertices[v][axis]) <= on_plane) {
+        vertices[v][axis] = 0.0;
         image[v] = static_cast<std::int32_t>(v);  // on the plane: shared
       } else {
         Eigen::Vector3d q = vertices[v];
@@ -105,8 +113,15 @@ PanelMesh PanelMesh::Transformed(const Eigen::Matrix3d& rotation,
 PanelMesh PanelMesh::Welded(double tolerance) const {
   // Bucket vertices on a grid of cell size `tolerance`; look in the 27 neighbouring cells.
   using Cell = std::tuple<long long, long long, long long>;
+  struct CellHash {
+    std::size_t operator()(const Cell& c) const {
+      const auto mix = [](long long v) { return static_cast<std::size_t>(v) * 0x9E3779B97F4A7C15ull; };
+      return mix(std::get<0>(c)) ^ (mix(std::get<1>(c)) >> 1) ^ (mix(std::get<2>(c)) << 1);
+    }
+  };
   const double h = tolerance > 0.0 ? tolerance : 1e-12;
-  std::map<Cell, std::vector<std::int32_t>> grid;
+  std::unordered_map<Cell, std::vector<std::int32_t>, CellHash> grid;
+  grid.reserve(vertices_.size());
   std::vector<Eigen::Vector3d> merged;
   std::vector<std::int32_t> remap(vertices_.size());
   for (std::size_t v = 0; v < vertices_.size(); ++v) {

@@ -20,6 +20,15 @@ int AtLeast(int minimum, double value) {
   return std::max(minimum, static_cast<int>(std::lround(value)));
 }
 
+// (cos, sin) of the azimuth pi j / n, exact at 0 and pi (on the symmetry plane y = 0), so that
+// the half mesh's centreline vertices lie exactly on the plane.
+Eigen::Vector2d HalfCircle(int j, int n) {
+  if (j == 0) return {1.0, 0.0};
+  if (j == n) return {-1.0, 0.0};
+  const double phi = kPi * j / n;
+  return {std::cos(phi), std::sin(phi)};
+}
+
 }  // namespace
 
 absl::Status ValidateLength(const char* field, double value_m) {
@@ -50,10 +59,9 @@ absl::StatusOr<PanelMesh> MakeHemisphere(const HemisphereSpec& spec) {
   for (int i = 0; i <= n_polar; ++i) {
     const double theta = 0.5 * kPi * i / n_polar;  // 0 at the waterline, pi/2 at the bottom
     for (int j = 0; j <= n_azimuth; ++j) {
-      const double phi = kPi * j / n_azimuth;  // from +x through +y to -x
+      const Eigen::Vector2d c = HalfCircle(j, n_azimuth);  // from +x through +y to -x
       grid[static_cast<std::size_t>(i)].push_back(
-          R * Eigen::Vector3d(std::cos(theta) * std::cos(phi), std::cos(theta) * std::sin(phi),
-                              -std::sin(theta)));
+          R * Eigen::Vector3d(std::cos(theta) * c.x(), std::cos(theta) * c.y(), -std::sin(theta)));
     }
   }
   MeshBuilder builder(1e-9 * R);
@@ -78,8 +86,8 @@ absl::StatusOr<PanelMesh> MakeVerticalCylinder(const VerticalCylinderSpec& spec)
   for (int i = 0; i <= n_depth; ++i) {
     const double z = -T * i / n_depth;
     for (int j = 0; j <= n_azimuth; ++j) {
-      const double phi = kPi * j / n_azimuth;
-      side[static_cast<std::size_t>(i)].push_back({R * std::cos(phi), R * std::sin(phi), z});
+      const Eigen::Vector2d c = HalfCircle(j, n_azimuth);
+      side[static_cast<std::size_t>(i)].push_back({R * c.x(), R * c.y(), z});
     }
   }
   builder.AddGrid(side, /*flip=*/false);
@@ -87,8 +95,8 @@ absl::StatusOr<PanelMesh> MakeVerticalCylinder(const VerticalCylinderSpec& spec)
   for (int i = 0; i <= n_radial; ++i) {
     const double r = R * (1.0 - static_cast<double>(i) / n_radial);
     for (int j = 0; j <= n_azimuth; ++j) {
-      const double phi = kPi * j / n_azimuth;
-      bottom[static_cast<std::size_t>(i)].push_back({r * std::cos(phi), r * std::sin(phi), -T});
+      const Eigen::Vector2d c = HalfCircle(j, n_azimuth);
+      bottom[static_cast<std::size_t>(i)].push_back({r * c.x(), r * c.y(), -T});
     }
   }
   builder.AddGrid(bottom, /*flip=*/false);
