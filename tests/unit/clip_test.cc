@@ -5,17 +5,20 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
 #include "core/mesh/hydrostatics.h"
-#include "core/mesh/mesh_builder.h"
 #include "core/mesh/mesh_quality.h"
 #include "core/mesh/parametric/primitives.h"
+#include "tests/support/decked_box.h"
 
 namespace seaway::mesh {
 namespace {
 
+using test_support::DeckedBoxSpec;
+using test_support::MakeDeckedBox;
 using ::testing::HasSubstr;
 
 constexpr double kPi = 3.14159265358979323846;
@@ -25,70 +28,19 @@ constexpr double kRoundOff = 1e-11;
 // Unit vectors rotated by two 3x3 products: a few ulps.
 constexpr double kRotationRoundOff = 1e-14;
 
-// A closed rectangular box from z = -draft to z = +freeboard (deck included), normals out,
-// centred on the origin in x and y. `half` keeps y >= 0 only (flagged about_y0). The stern
-// face can be tagged kTransom, and its port vertical corner and bottom edge marked as transom
-// edge (segments of the panel edges).
-struct BoxSpec {
-  double length = 10.0, beam = 4.0, draft = 1.5, freeboard = 1.0;
-  int nx = 8, ny = 4, nz = 5;
-  bool half = false;
-  bool transom = false;
-};
-
-void AddFace(MeshBuilder& builder, const Eigen::Vector3d& origin, const Eigen::Vector3d& u,
-             const Eigen::Vector3d& v, int nu, int nv, PanelTag tag = PanelTag::kHull) {
-  // Quad corners origin + (i/nu) u + (j/nv) v; the normal is along u x v.
-  auto at = [&](int i, int j) {
-    return Eigen::Vector3d(origin + (static_cast<double>(i) / nu) * u +
-                           (static_cast<double>(j) / nv) * v);
-  };
-  for (int i = 0; i < nu; ++i) {
-    for (int j = 0; j < nv; ++j) {
-      builder.AddQuad(at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j + 1), tag);
-    }
-  }
-}
-
-BoxSpec HalfBox() {
-  BoxSpec s;
+DeckedBoxSpec HalfBox() {
+  DeckedBoxSpec s;
   s.half = true;
   return s;
 }
 
 // A unit cube of one panel per face, centred on the origin.
-BoxSpec UnitCube() {
-  BoxSpec s;
+DeckedBoxSpec UnitCube() {
+  DeckedBoxSpec s;
   s.length = s.beam = 1.0;
   s.draft = s.freeboard = 0.5;
   s.nx = s.ny = s.nz = 1;
   return s;
-}
-
-PanelMesh MakeDeckedBox(const BoxSpec& s) {
-  const double L = s.length, b = 0.5 * s.beam, T = s.draft, H = s.draft + s.freeboard;
-  const double y0 = s.half ? 0.0 : -b;
-  const double width = b - y0;
-  const int ny = s.half ? std::max(1, s.ny / 2) : s.ny;
-  MeshBuilder builder(1e-9 * L);
-  const Eigen::Vector3d ex(1, 0, 0), ey(0, 1, 0), ez(0, 0, 1);
-  AddFace(builder, {-L / 2, b, -T}, H * ez, L * ex, s.nz, s.nx);                // port side, +y
-  if (!s.half) AddFace(builder, {-L / 2, -b, -T}, L * ex, H * ez, s.nx, s.nz);  // starboard, -y
-  AddFace(builder, {-L / 2, y0, -T}, width * ey, L * ex, ny, s.nx);             // bottom, -z
-  AddFace(builder, {-L / 2, y0, s.freeboard}, L * ex, width * ey, s.nx, ny);    // deck, +z
-  AddFace(builder, {L / 2, y0, -T}, width * ey, H * ez, ny, s.nz);              // bow, +x
-  AddFace(builder, {-L / 2, y0, -T}, H * ez, width * ey, s.nz, ny,
-          s.transom ? PanelTag::kTransom : PanelTag::kHull);  // stern, -x
-  if (s.transom) {
-    for (int k = 0; k < s.nz; ++k) {
-      builder.AddTransomEdge({-L / 2, b, -T + H * k / s.nz}, {-L / 2, b, -T + H * (k + 1) / s.nz});
-    }
-    for (int j = 0; j < ny; ++j) {
-      builder.AddTransomEdge({-L / 2, y0 + width * j / ny, -T},
-                             {-L / 2, y0 + width * (j + 1) / ny, -T});
-    }
-  }
-  return builder.Build(MeshSymmetry{false, s.half});
 }
 
 Hydrostatics HydrostaticsOf(const PanelMesh& wetted) {
@@ -265,7 +217,7 @@ TEST(ClipTest, ValidatesOptions) {
 }
 
 TEST(ClipTest, KeepsTagsAndClipsTheTransomEdge) {
-  BoxSpec spec = HalfBox();
+  DeckedBoxSpec spec = HalfBox();
   spec.transom = true;
   const double heave = 0.3, T = spec.draft, b = 0.5 * spec.beam;
   const PanelMesh box = MakeDeckedBox(spec);
@@ -289,7 +241,7 @@ TEST(ClipTest, KeepsTagsAndClipsTheTransomEdge) {
 TEST(ClipTest, DropsPanelsTouchingTheWaterplaneFromAbove) {
   // Rows at z = -1.5, -1, ..., 1 in the body; sinking by 0.5 puts the row z = 0.5 exactly on
   // the waterplane, so nothing is cut and the panels above touch z = 0 only along an edge.
-  const BoxSpec spec{};
+  const DeckedBoxSpec spec{};
   const double heave = -0.5;
   auto clipped = ClipAtWaterplane(MakeDeckedBox(spec), {heave, 0.0, 0.0});
   ASSERT_TRUE(clipped.ok()) << clipped.status();
@@ -300,7 +252,7 @@ TEST(ClipTest, DropsPanelsTouchingTheWaterplaneFromAbove) {
 }
 
 TEST(ClipTest, ReturnsAFullySubmergedClosedBodyWhole) {
-  const BoxSpec spec{};
+  const DeckedBoxSpec spec{};
   const PanelMesh box = MakeDeckedBox(spec);
   auto clipped = ClipAtWaterplane(box, {-spec.freeboard - 1.0, 0.0, 0.0});
   ASSERT_TRUE(clipped.ok()) << clipped.status();
@@ -339,7 +291,7 @@ TEST(ClipTest, RejectsEmptyOrNonFiniteMeshes) {
 }
 
 TEST(ClipTest, RejectsABodyOutOfTheWater) {
-  const BoxSpec spec{};
+  const DeckedBoxSpec spec{};
   auto flying = ClipAtWaterplane(MakeDeckedBox(spec), {spec.draft + 0.1, 0.0, 0.0});
   EXPECT_EQ(flying.status().code(), absl::StatusCode::kFailedPrecondition);
   EXPECT_THAT(flying.status().message(), HasSubstr("out of the water"));

@@ -1,12 +1,16 @@
 // The canonical mesh encoding: exact round trip, and refusal of damaged blobs.
+#include "core/mesh/mesh_codec.h"
+
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "core/mesh/mesh_codec.h"
 #include "core/mesh/parametric/primitives.h"
+#include "tests/support/status_matchers.h"
 
 namespace seaway::mesh {
 namespace {
+
+using test_support::IsErrorWithMessage;
 
 TEST(MeshCodecTest, RoundTripIsExact) {
   auto mesh = MakeHemisphere({1.5, 200});
@@ -36,9 +40,7 @@ TEST(MeshCodecTest, RejectsOutOfRangeIndex) {
   std::string bytes = EncodeMesh(PanelMesh(v, {p}, {}));
   // The panel's third index sits after the header and 3 vertices; make it 7.
   bytes[8 + 1 + 12 + 3 * 24 + 8] = 7;
-  auto back = DecodeMesh(bytes);
-  ASSERT_FALSE(back.ok());
-  EXPECT_THAT(std::string(back.status().message()), ::testing::HasSubstr("out of range"));
+  ASSERT_THAT(DecodeMesh(bytes), IsErrorWithMessage(::testing::HasSubstr("out of range")));
 }
 
 }  // namespace

@@ -2,25 +2,19 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include <fstream>
-#include <sstream>
 #include <string>
 
 #include "core/mesh/io/mesh_format.h"
+#include "tests/support/status_matchers.h"
+#include "tests/support/test_data.h"
 
 namespace seaway::mesh {
 namespace {
 
+using test_support::IsErrorWithMessage;
+using test_support::ReadMeshSample;
 using ::testing::HasSubstr;
 using ::testing::StartsWith;
-
-std::string ReadTestFile(const std::string& name) {
-  std::ifstream in(std::string(SEAWAY_TEST_DATA_DIR) + "/meshes/" + name, std::ios::binary);
-  EXPECT_TRUE(in.good()) << name;
-  std::ostringstream bytes;
-  bytes << in.rdbuf();
-  return bytes.str();
-}
 
 constexpr MeshFileFormat kAll[] = {MeshFileFormat::kGdf, MeshFileFormat::kNemoh,
                                    MeshFileFormat::kStl, MeshFileFormat::kVtkLegacy,
@@ -39,10 +33,9 @@ TEST(MeshFormatTest, NamesRoundTrip) {
 }
 
 TEST(MeshFormatTest, ParseRejectsUnknownName) {
-  auto parsed = ParseMeshFileFormat("obj");
-  ASSERT_FALSE(parsed.ok());
-  EXPECT_THAT(std::string(parsed.status().message()), HasSubstr("unknown mesh format 'obj'"));
-  EXPECT_THAT(std::string(parsed.status().message()), HasSubstr("gdf, nemoh, stl, vtk, vtp"));
+  ASSERT_THAT(ParseMeshFileFormat("obj"),
+              IsErrorWithMessage(HasSubstr("unknown mesh format 'obj'"),
+                                 HasSubstr("gdf, nemoh, stl, vtk, vtp")));
 }
 
 TEST(MeshFormatTest, GuessesFromExtension) {
@@ -61,12 +54,9 @@ TEST(MeshFormatTest, GuessesFromExtension) {
 }
 
 TEST(MeshFormatTest, GuessRejectsUnknownOrMissingExtension) {
-  auto obj = GuessMeshFileFormat("hull.obj");
-  ASSERT_FALSE(obj.ok());
-  EXPECT_THAT(std::string(obj.status().message()), HasSubstr("extension '.obj'"));
-  auto none = GuessMeshFileFormat("dir.v2/hull");
-  ASSERT_FALSE(none.ok());
-  EXPECT_THAT(std::string(none.status().message()), HasSubstr("extension (none)"));
+  ASSERT_THAT(GuessMeshFileFormat("hull.obj"), IsErrorWithMessage(HasSubstr("extension '.obj'")));
+  ASSERT_THAT(GuessMeshFileFormat("dir.v2/hull"),
+              IsErrorWithMessage(HasSubstr("extension (none)")));
 }
 
 TEST(MeshFormatTest, ReadMeshDispatchesToEachReader) {
@@ -75,27 +65,25 @@ TEST(MeshFormatTest, ReadMeshDispatchesToEachReader) {
       {MeshFileFormat::kNemoh, "box_half.dat"},
       {MeshFileFormat::kStl, "box_full_binary.stl"}};
   for (const auto& [format, name] : cases) {
-    auto mesh = ReadMesh(format, ReadTestFile(name), name);
+    auto mesh = ReadMesh(format, ReadMeshSample(name), name);
     ASSERT_TRUE(mesh.ok()) << name << ": " << mesh.status();
     EXPECT_FALSE(mesh->empty());
   }
-  auto wrong = ReadMesh(MeshFileFormat::kNemoh, ReadTestFile("box_half.gdf"), "box_half.gdf");
-  ASSERT_FALSE(wrong.ok());
-  EXPECT_THAT(std::string(wrong.status().message()), StartsWith("box_half.gdf:1: expected '2'"));
+  ASSERT_THAT(ReadMesh(MeshFileFormat::kNemoh, ReadMeshSample("box_half.gdf"), "box_half.gdf"),
+              IsErrorWithMessage(StartsWith("box_half.gdf:1: expected '2'")));
 }
 
 TEST(MeshFormatTest, ReadMeshRejectsVtkAsExportOnly) {
   for (MeshFileFormat format : {MeshFileFormat::kVtkLegacy, MeshFileFormat::kVtp}) {
     auto mesh = ReadMesh(format, "# vtk DataFile Version 3.0\n", "hull.vtk");
-    ASSERT_FALSE(mesh.ok());
+    ASSERT_THAT(mesh,
+                IsErrorWithMessage(StartsWith("hull.vtk: reading "), HasSubstr("export-only")));
     EXPECT_EQ(mesh.status().code(), absl::StatusCode::kInvalidArgument);
-    EXPECT_THAT(std::string(mesh.status().message()), StartsWith("hull.vtk: reading "));
-    EXPECT_THAT(std::string(mesh.status().message()), HasSubstr("export-only"));
   }
 }
 
 TEST(MeshFormatTest, WriteMeshDispatchesAndRefusesStl) {
-  auto mesh = ReadMesh(MeshFileFormat::kGdf, ReadTestFile("box_half.gdf"), "box_half.gdf");
+  auto mesh = ReadMesh(MeshFileFormat::kGdf, ReadMeshSample("box_half.gdf"), "box_half.gdf");
   ASSERT_TRUE(mesh.ok()) << mesh.status();
   for (MeshFileFormat format : {MeshFileFormat::kGdf, MeshFileFormat::kNemoh,
                                 MeshFileFormat::kVtkLegacy, MeshFileFormat::kVtp}) {
@@ -112,9 +100,8 @@ TEST(MeshFormatTest, WriteMeshDispatchesAndRefusesStl) {
     EXPECT_EQ(back->panel_count(), mesh->panel_count());
     EXPECT_EQ(back->symmetry(), mesh->symmetry());
   }
-  auto stl = WriteMesh(*mesh, MeshFileFormat::kStl, "box");
-  ASSERT_FALSE(stl.ok());
-  EXPECT_THAT(std::string(stl.status().message()), HasSubstr("writing stl is not supported"));
+  ASSERT_THAT(WriteMesh(*mesh, MeshFileFormat::kStl, "box"),
+              IsErrorWithMessage(HasSubstr("writing stl is not supported")));
 }
 
 }  // namespace

@@ -6,18 +6,18 @@
 #include <gtest/gtest.h>
 
 #include <cstdint>
-#include <fstream>
 #include <functional>
 #include <random>
-#include <sstream>
 #include <string>
 #include <vector>
 
 #include "core/mesh/io/mesh_format.h"
+#include "tests/support/test_data.h"
 
 namespace seaway::mesh {
 namespace {
 
+using test_support::ReadMeshSample;
 using ::testing::StartsWith;
 
 constexpr char kSource[] = "fuzz.input";
@@ -29,14 +29,6 @@ const char* const kSamples[] = {"box_half.gdf", "box_half_3perline.gdf", "box_ha
                                 "box_full_ascii.stl", "box_full_binary.stl"};
 constexpr MeshFileFormat kReadable[] = {MeshFileFormat::kGdf, MeshFileFormat::kNemoh,
                                         MeshFileFormat::kStl};
-
-std::string ReadTestFile(const std::string& name) {
-  std::ifstream in(std::string(SEAWAY_TEST_DATA_DIR) + "/meshes/" + name, std::ios::binary);
-  EXPECT_TRUE(in.good()) << name;
-  std::ostringstream bytes;
-  bytes << in.rdbuf();
-  return bytes.str();
-}
 
 // Feeds `bytes` to every reader. Each must return; an error must name the source first.
 void ReadWithEveryReader(const std::string& bytes) {
@@ -122,7 +114,7 @@ TEST(MeshIoFuzzTest, RandomTokenSoupNeverCrashes) {
 
 TEST(MeshIoFuzzTest, EveryPrefixOfEverySampleIsHandled) {
   for (const char* name : kSamples) {
-    const std::string bytes = ReadTestFile(name);
+    const std::string bytes = ReadMeshSample(name);
     ASSERT_FALSE(bytes.empty()) << name;
     for (std::size_t n = 0; n <= bytes.size(); ++n) {
       ReadWithEveryReader(bytes.substr(0, n));
@@ -149,7 +141,7 @@ TEST(MeshIoFuzzTest, TruncatedSamplesAreRejectedByTheirOwnReader) {
                         {"box_full_ascii.stl", MeshFileFormat::kStl, false},
                         {"box_full_binary.stl", MeshFileFormat::kStl, true}};
   for (const Case& c : cases) {
-    const std::string bytes = ReadTestFile(c.name);
+    const std::string bytes = ReadMeshSample(c.name);
     ASSERT_GE(bytes.size(), 2u);
     const std::size_t final_line_start = bytes.find_last_of('\n', bytes.size() - 2);
     ASSERT_NE(final_line_start, std::string::npos) << c.name;
@@ -168,7 +160,7 @@ TEST(MeshIoFuzzTest, MutatedSamplesNeverCrash) {
   std::uniform_int_distribution<int> edits(1, 8);
   std::uniform_int_distribution<int> kind(0, 2);
   for (const char* name : kSamples) {
-    const std::string original = ReadTestFile(name);
+    const std::string original = ReadMeshSample(name);
     for (int i = 0; i < kMutationsPerSample; ++i) {
       std::string bytes = original;
       const int n = edits(rng);

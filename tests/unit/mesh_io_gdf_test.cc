@@ -4,9 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <fstream>
 #include <limits>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -15,10 +13,14 @@
 #include "core/mesh/io/gdf_reader.h"
 #include "core/mesh/io/gdf_writer.h"
 #include "core/mesh/parametric/primitives.h"
+#include "tests/support/status_matchers.h"
+#include "tests/support/test_data.h"
 
 namespace seaway::mesh {
 namespace {
 
+using test_support::IsErrorWithMessage;
+using test_support::ReadMeshSample;
 using ::testing::HasSubstr;
 using ::testing::StartsWith;
 
@@ -30,14 +32,6 @@ constexpr double kBoxVolume = 8.0;
 constexpr double kBoxHalfWettedArea = 10.0;  // half of bottom 8 + sides 8 + ends 4
 // Written coordinates read back to the last bit; the weld may move nothing either.
 constexpr double kRoundTripTolerance = 1e-12;
-
-std::string ReadTestFile(const std::string& name) {
-  std::ifstream in(std::string(SEAWAY_TEST_DATA_DIR) + "/meshes/" + name, std::ios::binary);
-  EXPECT_TRUE(in.good()) << name;
-  std::ostringstream bytes;
-  bytes << in.rdbuf();
-  return bytes.str();
-}
 
 // Same panels, same corners in the same order, to `tolerance` relative to the mesh size.
 void ExpectSameGeometry(const PanelMesh& a, const PanelMesh& b, double tolerance) {
@@ -56,7 +50,7 @@ void ExpectSameGeometry(const PanelMesh& a, const PanelMesh& b, double tolerance
 }
 
 TEST(GdfReaderTest, ReadsBoxHalfWithExactVolume) {
-  auto mesh = ReadGdf(ReadTestFile("box_half.gdf"), "box_half.gdf");
+  auto mesh = ReadGdf(ReadMeshSample("box_half.gdf"), "box_half.gdf");
   ASSERT_TRUE(mesh.ok()) << mesh.status();
   EXPECT_EQ(mesh->panel_count(), 7);
   EXPECT_EQ(mesh->vertex_count(), 11);  // welded: 28 written corners, 11 distinct points
@@ -71,8 +65,8 @@ TEST(GdfReaderTest, ReadsBoxHalfWithExactVolume) {
 }
 
 TEST(GdfReaderTest, ThreeAndTwelveNumbersPerLineGiveTheSameMesh) {
-  auto twelve = ReadGdf(ReadTestFile("box_half.gdf"), "box_half.gdf");
-  auto three = ReadGdf(ReadTestFile("box_half_3perline.gdf"), "box_half_3perline.gdf");
+  auto twelve = ReadGdf(ReadMeshSample("box_half.gdf"), "box_half.gdf");
+  auto three = ReadGdf(ReadMeshSample("box_half_3perline.gdf"), "box_half_3perline.gdf");
   ASSERT_TRUE(twelve.ok()) << twelve.status();
   ASSERT_TRUE(three.ok()) << three.status();
   ExpectSameGeometry(*twelve, *three, 0.0);
@@ -80,7 +74,7 @@ TEST(GdfReaderTest, ThreeAndTwelveNumbersPerLineGiveTheSameMesh) {
 }
 
 TEST(GdfReaderTest, RepeatedVertexMakesTriangle) {
-  auto mesh = ReadGdf(ReadTestFile("box_half.gdf"), "box_half.gdf");
+  auto mesh = ReadGdf(ReadMeshSample("box_half.gdf"), "box_half.gdf");
   ASSERT_TRUE(mesh.ok()) << mesh.status();
   // Panels 5 and 6 (1-based) are the bow's two triangles, written with the last vertex twice.
   for (int p = 0; p < mesh->panel_count(); ++p) {
@@ -119,7 +113,7 @@ TEST(GdfReaderTest, AcceptsFortranExponentsCommentsAndCrLf) {
 
 TEST(GdfReaderTest, AppliesLengthScale) {
   constexpr double kMillimetre = 1e-3;
-  auto mesh = ReadGdf(ReadTestFile("box_half.gdf"), "box_half.gdf", kMillimetre);
+  auto mesh = ReadGdf(ReadMeshSample("box_half.gdf"), "box_half.gdf", kMillimetre);
   ASSERT_TRUE(mesh.ok()) << mesh.status();
   auto h = ComputeHydrostatics(*mesh, {}, std::nullopt);
   ASSERT_TRUE(h.ok()) << h.status();
@@ -128,128 +122,106 @@ TEST(GdfReaderTest, AppliesLengthScale) {
 }
 
 TEST(GdfReaderTest, RejectsTruncatedPanelList) {
-  auto mesh = ReadGdf(ReadTestFile("bad_truncated.gdf"), "bad_truncated.gdf");
-  ASSERT_FALSE(mesh.ok());
+  auto mesh = ReadGdf(ReadMeshSample("bad_truncated.gdf"), "bad_truncated.gdf");
+  ASSERT_THAT(mesh,
+              IsErrorWithMessage(
+                  StartsWith("bad_truncated.gdf:11: "),
+                  HasSubstr("panel count 12 declared on line 4 but file ends after 7 panels")));
   EXPECT_EQ(mesh.status().code(), absl::StatusCode::kInvalidArgument);
-  EXPECT_THAT(std::string(mesh.status().message()), StartsWith("bad_truncated.gdf:11: "));
-  EXPECT_THAT(std::string(mesh.status().message()),
-              HasSubstr("panel count 12 declared on line 4 but file ends after 7 panels"));
 }
 
 TEST(GdfReaderTest, RejectsPanelCutShort) {
-  auto mesh = ReadGdf("t\n1 9.81\n0 0\n2\n0 0 -1 0 1 -1 1 1 -1 1 0 -1\n0 0 -2 1 1\n", "cut.gdf");
-  ASSERT_FALSE(mesh.ok());
-  EXPECT_THAT(std::string(mesh.status().message()), StartsWith("cut.gdf:6: "));
-  EXPECT_THAT(std::string(mesh.status().message()),
-              HasSubstr("file ends after 1 panels (panel 2 has 5 of its 12 numbers)"));
+  ASSERT_THAT(
+      ReadGdf("t\n1 9.81\n0 0\n2\n0 0 -1 0 1 -1 1 1 -1 1 0 -1\n0 0 -2 1 1\n", "cut.gdf"),
+      IsErrorWithMessage(StartsWith("cut.gdf:6: "),
+                         HasSubstr("file ends after 1 panels (panel 2 has 5 of its 12 numbers)")));
 }
 
 TEST(GdfReaderTest, RejectsNonNumericToken) {
-  auto mesh = ReadGdf(ReadTestFile("bad_number.gdf"), "bad_number.gdf");
-  ASSERT_FALSE(mesh.ok());
-  EXPECT_THAT(std::string(mesh.status().message()), StartsWith("bad_number.gdf:7: "));
-  EXPECT_THAT(std::string(mesh.status().message()),
-              HasSubstr("panel 3 vertex 1: expected a number for y, got 'abc'"));
+  ASSERT_THAT(
+      ReadGdf(ReadMeshSample("bad_number.gdf"), "bad_number.gdf"),
+      IsErrorWithMessage(StartsWith("bad_number.gdf:7: "),
+                         HasSubstr("panel 3 vertex 1: expected a number for y, got 'abc'")));
 }
 
 TEST(GdfReaderTest, RejectsSymmetryFlagOtherThanZeroOrOne) {
-  auto mesh = ReadGdf(ReadTestFile("bad_isy.gdf"), "bad_isy.gdf");
-  ASSERT_FALSE(mesh.ok());
-  EXPECT_THAT(std::string(mesh.status().message()), StartsWith("bad_isy.gdf:3: "));
-  EXPECT_THAT(std::string(mesh.status().message()), HasSubstr("ISY must be 0 or 1, got '2'"));
+  ASSERT_THAT(
+      ReadGdf(ReadMeshSample("bad_isy.gdf"), "bad_isy.gdf"),
+      IsErrorWithMessage(StartsWith("bad_isy.gdf:3: "), HasSubstr("ISY must be 0 or 1, got '2'")));
 }
 
 TEST(GdfReaderTest, RejectsNonFiniteCoordinate) {
-  auto mesh = ReadGdf(ReadTestFile("bad_nonfinite.gdf"), "bad_nonfinite.gdf");
-  ASSERT_FALSE(mesh.ok());
-  EXPECT_THAT(std::string(mesh.status().message()), StartsWith("bad_nonfinite.gdf:10: "));
-  EXPECT_THAT(std::string(mesh.status().message()),
-              HasSubstr("panel 2 vertex 2: non-finite x coordinate 'nan'"));
+  ASSERT_THAT(ReadGdf(ReadMeshSample("bad_nonfinite.gdf"), "bad_nonfinite.gdf"),
+              IsErrorWithMessage(StartsWith("bad_nonfinite.gdf:10: "),
+                                 HasSubstr("panel 2 vertex 2: non-finite x coordinate 'nan'")));
 }
 
 TEST(GdfReaderTest, RejectsEmptyFileAndMissingHeaderLines) {
-  auto empty = ReadGdf("", "empty.gdf");
-  ASSERT_FALSE(empty.ok());
-  EXPECT_THAT(std::string(empty.status().message()), StartsWith("empty.gdf:1: empty file"));
-  auto short_header = ReadGdf("title\n1 9.81\n", "short.gdf");
-  ASSERT_FALSE(short_header.ok());
-  EXPECT_THAT(std::string(short_header.status().message()),
-              StartsWith("short.gdf:3: file ends before line 3 (ISX ISY)"));
-  auto one_number = ReadGdf("title\n1\n0 0\n1\n", "one.gdf");
-  ASSERT_FALSE(one_number.ok());
-  EXPECT_THAT(std::string(one_number.status().message()),
-              StartsWith("one.gdf:2: expected 2 numbers (ULEN GRAV), got 1"));
+  ASSERT_THAT(ReadGdf("", "empty.gdf"), IsErrorWithMessage(StartsWith("empty.gdf:1: empty file")));
+  ASSERT_THAT(ReadGdf("title\n1 9.81\n", "short.gdf"),
+              IsErrorWithMessage(StartsWith("short.gdf:3: file ends before line 3 (ISX ISY)")));
+  ASSERT_THAT(ReadGdf("title\n1\n0 0\n1\n", "one.gdf"),
+              IsErrorWithMessage(StartsWith("one.gdf:2: expected 2 numbers (ULEN GRAV), got 1")));
 }
 
 TEST(GdfReaderTest, RejectsBadUlenAndGrav) {
-  auto ulen = ReadGdf("t\n-1 9.81\n0 0\n1\n", "ulen.gdf");
-  ASSERT_FALSE(ulen.ok());
-  EXPECT_THAT(std::string(ulen.status().message()),
-              StartsWith("ulen.gdf:2: ULEN = '-1': must be finite and > 0"));
-  auto grav = ReadGdf("t\n1 g\n0 0\n1\n", "grav.gdf");
-  ASSERT_FALSE(grav.ok());
-  EXPECT_THAT(std::string(grav.status().message()),
-              StartsWith("grav.gdf:2: expected a number for GRAV, got 'g'"));
+  ASSERT_THAT(ReadGdf("t\n-1 9.81\n0 0\n1\n", "ulen.gdf"),
+              IsErrorWithMessage(StartsWith("ulen.gdf:2: ULEN = '-1': must be finite and > 0")));
+  ASSERT_THAT(ReadGdf("t\n1 g\n0 0\n1\n", "grav.gdf"),
+              IsErrorWithMessage(StartsWith("grav.gdf:2: expected a number for GRAV, got 'g'")));
 }
 
 TEST(GdfReaderTest, RejectsBadPanelCount) {
   for (const char* npan : {"0", "-5", "99999999999"}) {
-    auto mesh = ReadGdf(std::string("t\n1 9.81\n0 0\n") + npan + "\n", "npan.gdf");
-    ASSERT_FALSE(mesh.ok()) << npan;
-    EXPECT_THAT(std::string(mesh.status().message()),
-                StartsWith("npan.gdf:4: panel count NPAN = "));
-    EXPECT_THAT(std::string(mesh.status().message()), HasSubstr("must be in 1..536870911"));
+    ASSERT_THAT(ReadGdf(std::string("t\n1 9.81\n0 0\n") + npan + "\n", "npan.gdf"),
+                IsErrorWithMessage(StartsWith("npan.gdf:4: panel count NPAN = "),
+                                   HasSubstr("must be in 1..536870911")))
+        << npan;
   }
-  auto text = ReadGdf("t\n1 9.81\n0 0\nseven\n", "npan.gdf");
-  ASSERT_FALSE(text.ok());
-  EXPECT_THAT(std::string(text.status().message()),
-              StartsWith("npan.gdf:4: expected the panel count NPAN (an integer), got 'seven'"));
+  ASSERT_THAT(ReadGdf("t\n1 9.81\n0 0\nseven\n", "npan.gdf"),
+              IsErrorWithMessage(StartsWith(
+                  "npan.gdf:4: expected the panel count NPAN (an integer), got 'seven'")));
 }
 
 TEST(GdfReaderTest, HugeDeclaredCountIsCappedBeforeAllocating) {
   // 536870911 declared panels would need 200 GB of vertices if trusted; the reader reserves
   // only what the 80-byte input can hold and reports the shortfall.
-  auto mesh = ReadGdf("t\n1 9.81\n0 0\n536870911\n0 0 -1 0 1 -1 1 1 -1 1 0 -1\n", "huge.gdf");
-  ASSERT_FALSE(mesh.ok());
-  EXPECT_THAT(std::string(mesh.status().message()),
-              HasSubstr("panel count 536870911 declared on line 4 but file ends after 1 panels"));
+  ASSERT_THAT(ReadGdf("t\n1 9.81\n0 0\n536870911\n0 0 -1 0 1 -1 1 1 -1 1 0 -1\n", "huge.gdf"),
+              IsErrorWithMessage(HasSubstr(
+                  "panel count 536870911 declared on line 4 but file ends after 1 panels")));
 }
 
 TEST(GdfReaderTest, RejectsDataAfterDeclaredPanels) {
-  std::string text = ReadTestFile("box_half.gdf");
+  std::string text = ReadMeshSample("box_half.gdf");
   text.replace(text.find("\n7\n"), 3, "\n6\n");
-  auto mesh = ReadGdf(text, "extra.gdf");
-  ASSERT_FALSE(mesh.ok());
-  EXPECT_THAT(std::string(mesh.status().message()), StartsWith("extra.gdf:11: "));
-  EXPECT_THAT(std::string(mesh.status().message()),
-              HasSubstr("unexpected data '-2.0' after the 6 panels declared on line 4"));
+  ASSERT_THAT(ReadGdf(text, "extra.gdf"),
+              IsErrorWithMessage(
+                  StartsWith("extra.gdf:11: "),
+                  HasSubstr("unexpected data '-2.0' after the 6 panels declared on line 4")));
 }
 
 TEST(GdfReaderTest, RejectsHalfMeshOnTheWrongSideOfItsPlane) {
-  auto mesh = ReadGdf("t\n1 9.81\n0 1\n1\n0 0 -1\n1 0 -1\n1 -1 -1\n0 -1 -1\n", "side.gdf");
-  ASSERT_FALSE(mesh.ok());
-  EXPECT_THAT(std::string(mesh.status().message()), StartsWith("side.gdf:7: "));
-  EXPECT_THAT(std::string(mesh.status().message()), HasSubstr("must hold only the half y >= 0"));
+  ASSERT_THAT(
+      ReadGdf("t\n1 9.81\n0 1\n1\n0 0 -1\n1 0 -1\n1 -1 -1\n0 -1 -1\n", "side.gdf"),
+      IsErrorWithMessage(StartsWith("side.gdf:7: "), HasSubstr("must hold only the half y >= 0")));
 }
 
 TEST(GdfReaderTest, RejectsCoordinatesBeyondSupportedRange) {
-  auto mesh = ReadGdf("t\n1 9.81\n0 0\n1\n0 0 -1 0 1 -1 1 1 -1 1e7 0 -1\n", "far.gdf");
-  ASSERT_FALSE(mesh.ok());
-  EXPECT_THAT(std::string(mesh.status().message()),
-              StartsWith("far.gdf:5: panel 1 vertex 4: x coordinate"));
-  EXPECT_THAT(std::string(mesh.status().message()), HasSubstr("beyond the supported"));
+  ASSERT_THAT(ReadGdf("t\n1 9.81\n0 0\n1\n0 0 -1 0 1 -1 1 1 -1 1e7 0 -1\n", "far.gdf"),
+              IsErrorWithMessage(StartsWith("far.gdf:5: panel 1 vertex 4: x coordinate"),
+                                 HasSubstr("beyond the supported")));
 }
 
 TEST(GdfReaderTest, RejectsInvalidLengthScale) {
   for (double scale : {0.0, -1.0, std::numeric_limits<double>::quiet_NaN()}) {
-    auto mesh = ReadGdf(ReadTestFile("box_half.gdf"), "box_half.gdf", scale);
-    ASSERT_FALSE(mesh.ok()) << scale;
-    EXPECT_THAT(std::string(mesh.status().message()), StartsWith("box_half.gdf: length_scale = "));
+    ASSERT_THAT(ReadGdf(ReadMeshSample("box_half.gdf"), "box_half.gdf", scale),
+                IsErrorWithMessage(StartsWith("box_half.gdf: length_scale = ")))
+        << scale;
   }
 }
 
 TEST(GdfWriterTest, WritesHeaderFlagsAndRepeatedTriangleVertex) {
-  auto mesh = ReadGdf(ReadTestFile("box_half.gdf"), "box_half.gdf");
+  auto mesh = ReadGdf(ReadMeshSample("box_half.gdf"), "box_half.gdf");
   ASSERT_TRUE(mesh.ok()) << mesh.status();
   auto text = WriteGdf(*mesh, "box\nbarge");
   ASSERT_TRUE(text.ok()) << text.status();
@@ -287,9 +259,7 @@ TEST(GdfWriterTest, RoundTripIsExact) {
 }
 
 TEST(GdfWriterTest, RejectsEmptyMesh) {
-  auto text = WriteGdf(PanelMesh(), "empty");
-  ASSERT_FALSE(text.ok());
-  EXPECT_THAT(std::string(text.status().message()), HasSubstr("no panels"));
+  ASSERT_THAT(WriteGdf(PanelMesh(), "empty"), IsErrorWithMessage(HasSubstr("no panels")));
 }
 
 }  // namespace

@@ -3,8 +3,6 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include <fstream>
-#include <sstream>
 #include <string>
 
 #include "core/mesh/hydrostatics.h"
@@ -12,10 +10,14 @@
 #include "core/mesh/io/nemoh_reader.h"
 #include "core/mesh/io/nemoh_writer.h"
 #include "core/mesh/parametric/primitives.h"
+#include "tests/support/status_matchers.h"
+#include "tests/support/test_data.h"
 
 namespace seaway::mesh {
 namespace {
 
+using test_support::IsErrorWithMessage;
+using test_support::ReadMeshSample;
 using ::testing::HasSubstr;
 using ::testing::StartsWith;
 
@@ -26,16 +28,8 @@ constexpr double kBoxVolume = 8.0;  // x in [-2, 2], y in [-1, 1], z in [-1, 0]
 // that precision.
 constexpr double kSevenDigitTolerance = 1e-5;
 
-std::string ReadTestFile(const std::string& name) {
-  std::ifstream in(std::string(SEAWAY_TEST_DATA_DIR) + "/meshes/" + name, std::ios::binary);
-  EXPECT_TRUE(in.good()) << name;
-  std::ostringstream bytes;
-  bytes << in.rdbuf();
-  return bytes.str();
-}
-
 TEST(NemohReaderTest, ReadsBoxHalfWithExactVolume) {
-  auto mesh = ReadNemoh(ReadTestFile("box_half.dat"), "box_half.dat");
+  auto mesh = ReadNemoh(ReadMeshSample("box_half.dat"), "box_half.dat");
   ASSERT_TRUE(mesh.ok()) << mesh.status();
   EXPECT_EQ(mesh->panel_count(), 7);
   EXPECT_EQ(mesh->vertex_count(), 11);
@@ -47,8 +41,8 @@ TEST(NemohReaderTest, ReadsBoxHalfWithExactVolume) {
 }
 
 TEST(NemohReaderTest, MatchesTheGdfOfTheSameBox) {
-  auto nemoh = ReadNemoh(ReadTestFile("box_half.dat"), "box_half.dat");
-  auto gdf = ReadGdf(ReadTestFile("box_half.gdf"), "box_half.gdf");
+  auto nemoh = ReadNemoh(ReadMeshSample("box_half.dat"), "box_half.dat");
+  auto gdf = ReadGdf(ReadMeshSample("box_half.gdf"), "box_half.gdf");
   ASSERT_TRUE(nemoh.ok()) << nemoh.status();
   ASSERT_TRUE(gdf.ok()) << gdf.status();
   ASSERT_EQ(nemoh->panel_count(), gdf->panel_count());
@@ -60,7 +54,7 @@ TEST(NemohReaderTest, MatchesTheGdfOfTheSameBox) {
 }
 
 TEST(NemohReaderTest, RepeatedNodeMakesTriangle) {
-  auto mesh = ReadNemoh(ReadTestFile("box_half.dat"), "box_half.dat");
+  auto mesh = ReadNemoh(ReadMeshSample("box_half.dat"), "box_half.dat");
   ASSERT_TRUE(mesh.ok()) << mesh.status();
   EXPECT_TRUE(mesh->panels()[4].is_triangle());  // "8 7 9 9"
   EXPECT_TRUE(mesh->panels()[5].is_triangle());  // "8 9 10 10"
@@ -103,77 +97,59 @@ TEST(NemohReaderTest, IsymZeroMeansNoSymmetry) {
 }
 
 TEST(NemohReaderTest, RejectsVertexIndexOutOfRange) {
-  auto mesh = ReadNemoh(ReadTestFile("bad_index.dat"), "bad_index.dat");
-  ASSERT_FALSE(mesh.ok());
+  auto mesh = ReadNemoh(ReadMeshSample("bad_index.dat"), "bad_index.dat");
+  ASSERT_THAT(mesh, IsErrorWithMessage(StartsWith("bad_index.dat:15: "),
+                                       HasSubstr("panel 2: vertex index 99 out of range 1..11")));
   EXPECT_EQ(mesh.status().code(), absl::StatusCode::kInvalidArgument);
-  EXPECT_THAT(std::string(mesh.status().message()), StartsWith("bad_index.dat:15: "));
-  EXPECT_THAT(std::string(mesh.status().message()),
-              HasSubstr("panel 2: vertex index 99 out of range 1..11"));
 }
 
 TEST(NemohReaderTest, RejectsMissingPanelTerminator) {
-  auto mesh = ReadNemoh(ReadTestFile("bad_no_terminator.dat"), "bad_no_terminator.dat");
-  ASSERT_FALSE(mesh.ok());
-  EXPECT_THAT(std::string(mesh.status().message()), StartsWith("bad_no_terminator.dat:20: "));
-  EXPECT_THAT(std::string(mesh.status().message()),
-              HasSubstr("file ends after 7 panels, before the end-of-panels line '0 0 0 0'"));
+  ASSERT_THAT(ReadNemoh(ReadMeshSample("bad_no_terminator.dat"), "bad_no_terminator.dat"),
+              IsErrorWithMessage(
+                  StartsWith("bad_no_terminator.dat:20: "),
+                  HasSubstr("file ends after 7 panels, before the end-of-panels line '0 0 0 0'")));
 }
 
 TEST(NemohReaderTest, RejectsMissingNodeTerminator) {
-  auto mesh = ReadNemoh("2 1\n1 0 0 -1\n2 0 1 -1\n", "nodes.dat");
-  ASSERT_FALSE(mesh.ok());
-  EXPECT_THAT(std::string(mesh.status().message()),
-              StartsWith("nodes.dat:3: file ends after 2 nodes, before the end-of-nodes line"));
+  ASSERT_THAT(ReadNemoh("2 1\n1 0 0 -1\n2 0 1 -1\n", "nodes.dat"),
+              IsErrorWithMessage(StartsWith(
+                  "nodes.dat:3: file ends after 2 nodes, before the end-of-nodes line")));
 }
 
 TEST(NemohReaderTest, RejectsBadHeader) {
-  auto marker = ReadNemoh("3 1\n", "marker.dat");
-  ASSERT_FALSE(marker.ok());
-  EXPECT_THAT(std::string(marker.status().message()), StartsWith("marker.dat:1: expected '2'"));
-  auto isym = ReadNemoh("2 5\n", "isym.dat");
-  ASSERT_FALSE(isym.ok());
-  EXPECT_THAT(std::string(isym.status().message()),
-              StartsWith("isym.dat:1: ISYM must be 0 or 1, got '5'"));
-  auto empty = ReadNemoh("\n\n", "empty.dat");
-  ASSERT_FALSE(empty.ok());
-  EXPECT_THAT(std::string(empty.status().message()), StartsWith("empty.dat:1: empty file"));
+  ASSERT_THAT(ReadNemoh("3 1\n", "marker.dat"),
+              IsErrorWithMessage(StartsWith("marker.dat:1: expected '2'")));
+  ASSERT_THAT(ReadNemoh("2 5\n", "isym.dat"),
+              IsErrorWithMessage(StartsWith("isym.dat:1: ISYM must be 0 or 1, got '5'")));
+  ASSERT_THAT(ReadNemoh("\n\n", "empty.dat"),
+              IsErrorWithMessage(StartsWith("empty.dat:1: empty file")));
 }
 
 TEST(NemohReaderTest, RejectsMalformedNodeLines) {
-  auto sequence = ReadNemoh("2 0\n1 0 0 -1\n3 0 1 -1\n", "seq.dat");
-  ASSERT_FALSE(sequence.ok());
-  EXPECT_THAT(std::string(sequence.status().message()),
-              StartsWith("seq.dat:3: node id 3 out of sequence: expected 2"));
-  auto short_line = ReadNemoh("2 0\n1 0 0\n", "short.dat");
-  ASSERT_FALSE(short_line.ok());
-  EXPECT_THAT(std::string(short_line.status().message()),
-              StartsWith("short.dat:2: node 1: expected 4 numbers 'id x y z', got 3"));
-  auto text = ReadNemoh("2 0\n1 0 zero -1\n", "text.dat");
-  ASSERT_FALSE(text.ok());
-  EXPECT_THAT(std::string(text.status().message()),
-              StartsWith("text.dat:2: node 1: expected a number for y, got 'zero'"));
-  auto inf = ReadNemoh("2 0\n1 0 0 -inf\n", "inf.dat");
-  ASSERT_FALSE(inf.ok());
-  EXPECT_THAT(std::string(inf.status().message()),
-              StartsWith("inf.dat:2: node 1: non-finite z coordinate '-inf'"));
+  ASSERT_THAT(ReadNemoh("2 0\n1 0 0 -1\n3 0 1 -1\n", "seq.dat"),
+              IsErrorWithMessage(StartsWith("seq.dat:3: node id 3 out of sequence: expected 2")));
+  ASSERT_THAT(
+      ReadNemoh("2 0\n1 0 0\n", "short.dat"),
+      IsErrorWithMessage(StartsWith("short.dat:2: node 1: expected 4 numbers 'id x y z', got 3")));
+  ASSERT_THAT(
+      ReadNemoh("2 0\n1 0 zero -1\n", "text.dat"),
+      IsErrorWithMessage(StartsWith("text.dat:2: node 1: expected a number for y, got 'zero'")));
+  ASSERT_THAT(ReadNemoh("2 0\n1 0 0 -inf\n", "inf.dat"),
+              IsErrorWithMessage(StartsWith("inf.dat:2: node 1: non-finite z coordinate '-inf'")));
 }
 
 TEST(NemohReaderTest, RejectsMalformedPanelLines) {
   const std::string nodes = "2 0\n1 0 0 -1\n2 0 1 -1\n3 1 1 -1\n0 0. 0. 0.\n";
-  auto three = ReadNemoh(nodes + "1 2 3\n0 0 0 0\n", "three.dat");
-  ASSERT_FALSE(three.ok());
-  EXPECT_THAT(std::string(three.status().message()),
-              StartsWith("three.dat:6: panel 1: expected 4 node ids 'n1 n2 n3 n4', got 3"));
-  auto real = ReadNemoh(nodes + "1 2 3 3.5\n0 0 0 0\n", "real.dat");
-  ASSERT_FALSE(real.ok());
-  EXPECT_THAT(std::string(real.status().message()),
-              StartsWith("real.dat:6: panel 1: expected an integer node id, got '3.5'"));
-  auto zero = ReadNemoh(nodes + "0 1 2 3\n0 0 0 0\n", "zero.dat");
-  ASSERT_FALSE(zero.ok());
-  EXPECT_THAT(std::string(zero.status().message()), HasSubstr("vertex index 0 out of range 1..3"));
-  auto none = ReadNemoh(nodes + "0 0 0 0\n", "none.dat");
-  ASSERT_FALSE(none.ok());
-  EXPECT_THAT(std::string(none.status().message()), HasSubstr("the mesh has no panels"));
+  ASSERT_THAT(ReadNemoh(nodes + "1 2 3\n0 0 0 0\n", "three.dat"),
+              IsErrorWithMessage(
+                  StartsWith("three.dat:6: panel 1: expected 4 node ids 'n1 n2 n3 n4', got 3")));
+  ASSERT_THAT(ReadNemoh(nodes + "1 2 3 3.5\n0 0 0 0\n", "real.dat"),
+              IsErrorWithMessage(
+                  StartsWith("real.dat:6: panel 1: expected an integer node id, got '3.5'")));
+  ASSERT_THAT(ReadNemoh(nodes + "0 1 2 3\n0 0 0 0\n", "zero.dat"),
+              IsErrorWithMessage(HasSubstr("vertex index 0 out of range 1..3")));
+  ASSERT_THAT(ReadNemoh(nodes + "0 0 0 0\n", "none.dat"),
+              IsErrorWithMessage(HasSubstr("the mesh has no panels")));
 }
 
 TEST(NemohWriterTest, RoundTripIsExact) {
@@ -201,9 +177,8 @@ TEST(NemohWriterTest, RefusesSymmetryAboutXZero) {
   const std::vector<Eigen::Vector3d> v = {{0, 0, -1}, {0, 1, -1}, {1, 1, -1}};
   Panel p;
   p.vertices = {0, 1, 2, kNoVertex};
-  auto text = WriteNemoh(PanelMesh(v, {p}, MeshSymmetry{true, false}));
-  ASSERT_FALSE(text.ok());
-  EXPECT_THAT(std::string(text.status().message()), HasSubstr("symmetric about x = 0"));
+  ASSERT_THAT(WriteNemoh(PanelMesh(v, {p}, MeshSymmetry{true, false})),
+              IsErrorWithMessage(HasSubstr("symmetric about x = 0")));
 }
 
 }  // namespace

@@ -5,31 +5,25 @@
 
 #include <cstdint>
 #include <cstring>
-#include <fstream>
 #include <limits>
-#include <sstream>
 #include <string>
 
 #include "core/mesh/hydrostatics.h"
 #include "core/mesh/io/stl_reader.h"
+#include "tests/support/status_matchers.h"
+#include "tests/support/test_data.h"
 
 namespace seaway::mesh {
 namespace {
 
+using test_support::IsErrorWithMessage;
+using test_support::ReadMeshSample;
 using ::testing::HasSubstr;
 using ::testing::StartsWith;
 
 // Flat triangles on the box's plane faces: exact up to round-off.
 constexpr double kExactTolerance = 1e-12;
 constexpr double kBoxVolume = 8.0;  // x in [-2, 2], y in [-1, 1], z in [-1, 0]
-
-std::string ReadTestFile(const std::string& name) {
-  std::ifstream in(std::string(SEAWAY_TEST_DATA_DIR) + "/meshes/" + name, std::ios::binary);
-  EXPECT_TRUE(in.good()) << name;
-  std::ostringstream bytes;
-  bytes << in.rdbuf();
-  return bytes.str();
-}
 
 void PutFloat(std::string& bytes, std::size_t offset, float value) {
   std::uint32_t bits = 0;
@@ -38,7 +32,7 @@ void PutFloat(std::string& bytes, std::size_t offset, float value) {
 }
 
 TEST(StlReaderTest, ReadsAsciiBoxWithExactVolume) {
-  auto mesh = ReadStl(ReadTestFile("box_full_ascii.stl"), "box_full_ascii.stl");
+  auto mesh = ReadStl(ReadMeshSample("box_full_ascii.stl"), "box_full_ascii.stl");
   ASSERT_TRUE(mesh.ok()) << mesh.status();
   EXPECT_EQ(mesh->panel_count(), 10);
   EXPECT_EQ(mesh->vertex_count(), 8);  // welded: 30 written corners, 8 box corners
@@ -52,11 +46,11 @@ TEST(StlReaderTest, ReadsAsciiBoxWithExactVolume) {
 }
 
 TEST(StlReaderTest, BinaryAndAsciiGiveTheSameMesh) {
-  const std::string binary = ReadTestFile("box_full_binary.stl");
+  const std::string binary = ReadMeshSample("box_full_binary.stl");
   // The sample's header begins with "solid", as some exporters write: the size decides.
   ASSERT_EQ(binary.compare(0, 5, "solid"), 0);
   auto from_binary = ReadStl(binary, "box_full_binary.stl");
-  auto from_ascii = ReadStl(ReadTestFile("box_full_ascii.stl"), "box_full_ascii.stl");
+  auto from_ascii = ReadStl(ReadMeshSample("box_full_ascii.stl"), "box_full_ascii.stl");
   ASSERT_TRUE(from_binary.ok()) << from_binary.status();
   ASSERT_TRUE(from_ascii.ok()) << from_ascii.status();
   EXPECT_EQ(from_binary->vertices(), from_ascii->vertices());
@@ -89,7 +83,7 @@ TEST(StlReaderTest, AcceptsUppercaseKeywordsAndSeveralSolids) {
 
 TEST(StlReaderTest, AppliesLengthScale) {
   constexpr double kMillimetre = 1e-3;
-  auto mesh = ReadStl(ReadTestFile("box_full_binary.stl"), "box.stl", kMillimetre);
+  auto mesh = ReadStl(ReadMeshSample("box_full_binary.stl"), "box.stl", kMillimetre);
   ASSERT_TRUE(mesh.ok()) << mesh.status();
   auto h = ComputeHydrostatics(*mesh, {}, std::nullopt);
   ASSERT_TRUE(h.ok()) << h.status();
@@ -98,81 +92,66 @@ TEST(StlReaderTest, AppliesLengthScale) {
 }
 
 TEST(StlReaderTest, RejectsMisspelledKeyword) {
-  auto mesh = ReadStl(ReadTestFile("bad_keyword.stl"), "bad_keyword.stl");
-  ASSERT_FALSE(mesh.ok());
+  auto mesh = ReadStl(ReadMeshSample("bad_keyword.stl"), "bad_keyword.stl");
+  ASSERT_THAT(mesh, IsErrorWithMessage(StartsWith("bad_keyword.stl:11: "),
+                                       HasSubstr("facet 2: expected 'vertex', got 'vertx'")));
   EXPECT_EQ(mesh.status().code(), absl::StatusCode::kInvalidArgument);
-  EXPECT_THAT(std::string(mesh.status().message()), StartsWith("bad_keyword.stl:11: "));
-  EXPECT_THAT(std::string(mesh.status().message()),
-              HasSubstr("facet 2: expected 'vertex', got 'vertx'"));
 }
 
 TEST(StlReaderTest, RejectsTruncatedBinary) {
-  auto mesh = ReadStl(ReadTestFile("bad_truncated_binary.stl"), "bad_truncated_binary.stl");
-  ASSERT_FALSE(mesh.ok());
-  EXPECT_THAT(std::string(mesh.status().message()), StartsWith("bad_truncated_binary.stl: "));
-  EXPECT_THAT(std::string(mesh.status().message()),
-              HasSubstr("declares 10 triangles, which take 84 + 50 x 10 = 584 bytes, but the "
-                        "file has 404 bytes"));
+  ASSERT_THAT(ReadStl(ReadMeshSample("bad_truncated_binary.stl"), "bad_truncated_binary.stl"),
+              IsErrorWithMessage(
+                  StartsWith("bad_truncated_binary.stl: "),
+                  HasSubstr("declares 10 triangles, which take 84 + 50 x 10 = 584 bytes, but the "
+                            "file has 404 bytes")));
 }
 
 TEST(StlReaderTest, RejectsTruncatedAscii) {
-  const std::string text = ReadTestFile("box_full_ascii.stl");
-  auto mesh = ReadStl(text.substr(0, text.find("endsolid")), "cut.stl");
-  ASSERT_FALSE(mesh.ok());
-  EXPECT_THAT(std::string(mesh.status().message()), StartsWith("cut.stl:71: "));
-  EXPECT_THAT(std::string(mesh.status().message()),
-              HasSubstr("file ends after 10 facets, where 'facet' or 'endsolid' was expected"));
-  auto mid = ReadStl(text.substr(0, text.find("endloop")), "mid.stl");
-  ASSERT_FALSE(mid.ok());
-  EXPECT_THAT(std::string(mid.status().message()), StartsWith("mid.stl:7: "));
-  EXPECT_THAT(std::string(mid.status().message()),
-              HasSubstr("file ends after 0 facets, where 'endloop'"));
+  const std::string text = ReadMeshSample("box_full_ascii.stl");
+  ASSERT_THAT(
+      ReadStl(text.substr(0, text.find("endsolid")), "cut.stl"),
+      IsErrorWithMessage(
+          StartsWith("cut.stl:71: "),
+          HasSubstr("file ends after 10 facets, where 'facet' or 'endsolid' was expected")));
+  ASSERT_THAT(ReadStl(text.substr(0, text.find("endloop")), "mid.stl"),
+              IsErrorWithMessage(StartsWith("mid.stl:7: "),
+                                 HasSubstr("file ends after 0 facets, where 'endloop'")));
 }
 
 TEST(StlReaderTest, RejectsNonFiniteBinaryCoordinate) {
-  std::string binary = ReadTestFile("box_full_binary.stl");
+  std::string binary = ReadMeshSample("box_full_binary.stl");
   const std::size_t record = 84 + 50 * 2;                                     // triangle 3
   PutFloat(binary, record + 12 + 4, std::numeric_limits<float>::infinity());  // vertex 1, y
-  auto mesh = ReadStl(binary, "inf.stl");
-  ASSERT_FALSE(mesh.ok());
-  EXPECT_THAT(std::string(mesh.status().message()),
-              StartsWith("inf.stl: triangle 3 (byte offset 184): vertex 1: non-finite y "
-                         "coordinate 'inf'"));
+  ASSERT_THAT(
+      ReadStl(binary, "inf.stl"),
+      IsErrorWithMessage(StartsWith("inf.stl: triangle 3 (byte offset 184): vertex 1: non-finite y "
+                                    "coordinate 'inf'")));
 }
 
 TEST(StlReaderTest, RejectsNonFiniteAsciiCoordinate) {
-  std::string text = ReadTestFile("box_full_ascii.stl");
+  std::string text = ReadMeshSample("box_full_ascii.stl");
   text.replace(text.find("vertex 2.0"), 10, "vertex nan");
-  auto mesh = ReadStl(text, "nan.stl");
-  ASSERT_FALSE(mesh.ok());
-  EXPECT_THAT(std::string(mesh.status().message()),
-              StartsWith("nan.stl:4: facet 1 vertex 1: non-finite x coordinate 'nan'"));
+  ASSERT_THAT(
+      ReadStl(text, "nan.stl"),
+      IsErrorWithMessage(StartsWith("nan.stl:4: facet 1 vertex 1: non-finite x coordinate 'nan'")));
 }
 
 TEST(StlReaderTest, RejectsEmptyTinyAndTriangleFreeInputs) {
-  auto empty = ReadStl("", "empty.stl");
-  ASSERT_FALSE(empty.ok());
-  EXPECT_THAT(std::string(empty.status().message()),
-              StartsWith("empty.stl: not a readable STL file: 0 bytes"));
-  auto text = ReadStl("hello world", "hello.stl");
-  ASSERT_FALSE(text.ok());
-  EXPECT_THAT(std::string(text.status().message()), HasSubstr("does not begin with 'solid'"));
+  ASSERT_THAT(ReadStl("", "empty.stl"),
+              IsErrorWithMessage(StartsWith("empty.stl: not a readable STL file: 0 bytes")));
+  ASSERT_THAT(ReadStl("hello world", "hello.stl"),
+              IsErrorWithMessage(HasSubstr("does not begin with 'solid'")));
   std::string zero(84, '\0');  // a binary header declaring 0 triangles
-  auto none = ReadStl(zero, "zero.stl");
-  ASSERT_FALSE(none.ok());
-  EXPECT_THAT(std::string(none.status().message()), HasSubstr("triangle count of 0"));
-  auto solid_only = ReadStl("solid x\nendsolid x\n", "solid.stl");
-  ASSERT_FALSE(solid_only.ok());
-  EXPECT_THAT(std::string(solid_only.status().message()),
-              StartsWith("solid.stl:2: the STL solid holds no"));
+  ASSERT_THAT(ReadStl(zero, "zero.stl"), IsErrorWithMessage(HasSubstr("triangle count of 0")));
+  ASSERT_THAT(ReadStl("solid x\nendsolid x\n", "solid.stl"),
+              IsErrorWithMessage(StartsWith("solid.stl:2: the STL solid holds no")));
 }
 
 TEST(StlReaderTest, HugeDeclaredBinaryCountIsRejectedBySize) {
   std::string bytes(84 + 50, '\0');
   for (int i = 0; i < 4; ++i) bytes[80 + i] = static_cast<char>(0xff);  // 4294967295 triangles
-  auto mesh = ReadStl(bytes, "huge.stl");
-  ASSERT_FALSE(mesh.ok());
-  EXPECT_THAT(std::string(mesh.status().message()), HasSubstr("declares 4294967295 triangles"));
+  ASSERT_THAT(ReadStl(bytes, "huge.stl"),
+              IsErrorWithMessage(HasSubstr("declares 4294967295 triangles")));
 }
 
 }  // namespace

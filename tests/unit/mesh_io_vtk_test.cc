@@ -3,17 +3,18 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include <fstream>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include "core/mesh/io/gdf_reader.h"
 #include "core/mesh/io/vtk_writer.h"
+#include "tests/support/test_data.h"
 
 namespace seaway::mesh {
 namespace {
 
+using test_support::ReadMeshSample;
 using ::testing::HasSubstr;
 using ::testing::Not;
 using ::testing::StartsWith;
@@ -22,16 +23,8 @@ using ::testing::StartsWith;
 constexpr double kExactTolerance = 1e-12;
 constexpr double kBoxHalfWettedArea = 10.0;  // box x [-2, 2], y [0, 1], z [-1, 0], no lid
 
-std::string ReadTestFile(const std::string& name) {
-  std::ifstream in(std::string(SEAWAY_TEST_DATA_DIR) + "/meshes/" + name, std::ios::binary);
-  EXPECT_TRUE(in.good()) << name;
-  std::ostringstream bytes;
-  bytes << in.rdbuf();
-  return bytes.str();
-}
-
 PanelMesh BoxHalf() {
-  auto mesh = ReadGdf(ReadTestFile("box_half.gdf"), "box_half.gdf");
+  auto mesh = ReadGdf(ReadMeshSample("box_half.gdf"), "box_half.gdf");
   EXPECT_TRUE(mesh.ok()) << mesh.status();
   return mesh.ok() ? *mesh : PanelMesh();
 }

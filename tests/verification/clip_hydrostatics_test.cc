@@ -28,6 +28,7 @@
 #include "core/mesh/mesh_builder.h"
 #include "core/mesh/mesh_quality.h"
 #include "core/mesh/parametric/primitives.h"
+#include "tests/support/decked_box.h"
 
 namespace seaway::mesh {
 namespace {
@@ -43,40 +44,16 @@ constexpr double kVolumeEstimateAgreement = 1e-10;
 
 // ---- Test bodies --------------------------------------------------------------------------
 
-void AddFace(MeshBuilder& builder, const Eigen::Vector3d& origin, const Eigen::Vector3d& u,
-             const Eigen::Vector3d& v, int nu, int nv) {
-  // Quad corners origin + (i/nu) u + (j/nv) v; the normal is along u x v.
-  auto at = [&](int i, int j) {
-    return Eigen::Vector3d(origin + (static_cast<double>(i) / nu) * u +
-                           (static_cast<double>(j) / nv) * v);
-  };
-  for (int i = 0; i < nu; ++i) {
-    for (int j = 0; j < nv; ++j)
-      builder.AddQuad(at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j + 1));
-  }
-}
+using test_support::DeckedBoxSpec;
+using test_support::MakeDeckedBox;
 
-struct Box {
-  double length = 10.0, beam = 4.0, draft = 1.5, freeboard = 1.0;
-  int nx = 10, ny = 6, nz = 7;  // nz rows over draft + freeboard: z = 0 is not a row
-  bool half = false;            // y >= 0 only, flagged about_y0
-};
-
-// Closed box from z = -draft to +freeboard, deck included, centred in x and y.
-PanelMesh MakeDeckedBox(const Box& s) {
-  const double L = s.length, b = 0.5 * s.beam, T = s.draft, H = s.draft + s.freeboard;
-  const double y0 = s.half ? 0.0 : -b;
-  const double width = b - y0;
-  const int ny = s.half ? std::max(1, s.ny / 2) : s.ny;
-  MeshBuilder builder(1e-9 * L);
-  const Eigen::Vector3d ex(1, 0, 0), ey(0, 1, 0), ez(0, 0, 1);
-  AddFace(builder, {-L / 2, b, -T}, H * ez, L * ex, s.nz, s.nx);
-  if (!s.half) AddFace(builder, {-L / 2, -b, -T}, L * ex, H * ez, s.nx, s.nz);
-  AddFace(builder, {-L / 2, y0, -T}, width * ey, L * ex, ny, s.nx);
-  AddFace(builder, {-L / 2, y0, s.freeboard}, L * ex, width * ey, s.nx, ny);
-  AddFace(builder, {L / 2, y0, -T}, width * ey, H * ez, ny, s.nz);
-  AddFace(builder, {-L / 2, y0, -T}, H * ez, width * ey, s.nz, ny);
-  return builder.Build(MeshSymmetry{false, s.half});
+// The decked box of these tests: nz rows over draft + freeboard, so that z = 0 is not a row.
+DeckedBoxSpec ReferenceBox() {
+  DeckedBoxSpec s;
+  s.nx = 10;
+  s.ny = 6;
+  s.nz = 7;
+  return s;
 }
 
 struct Cylinder {
@@ -173,7 +150,7 @@ Section WetSection(const std::vector<Eigen::Vector2d>& polygon) {
 }
 
 // The box's wetted volume and centre of buoyancy at heel or trim (not both) from its section.
-Reference BoxBySection(const Box& box, const Attitude& att) {
+Reference BoxBySection(const DeckedBoxSpec& box, const Attitude& att) {
   const bool heel = att.heel_rad != 0.0;
   const double angle = heel ? att.heel_rad : att.trim_rad;
   const double half_width = 0.5 * (heel ? box.beam : box.length);
@@ -241,7 +218,7 @@ std::string Describe(const Attitude& a) {
 
 TEST(ClipHydrostaticsTest, DeckedBoxAtHeaveHasExactDraft) {
   for (bool half : {false, true}) {
-    Box box;
+    DeckedBoxSpec box = ReferenceBox();
     box.half = half;
     const PanelMesh mesh = MakeDeckedBox(box);
     const double L = box.length, B = box.beam, T = box.draft;
@@ -265,7 +242,7 @@ TEST(ClipHydrostaticsTest, LiftedBoxBargeHasExactVolume) {
 }
 
 TEST(ClipHydrostaticsTest, DeckedBoxHeelMatchesWallSidedFormula) {
-  Box box;
+  DeckedBoxSpec box = ReferenceBox();
   const PanelMesh mesh = MakeDeckedBox(box);
   const double L = box.length, B = box.beam, T = box.draft;
   for (double heel_deg : {-10.0, 3.0, 10.0}) {
@@ -283,7 +260,7 @@ TEST(ClipHydrostaticsTest, DeckedBoxHeelMatchesWallSidedFormula) {
 }
 
 TEST(ClipHydrostaticsTest, DeckedBoxTrimMatchesWallSidedFormula) {
-  Box box;
+  DeckedBoxSpec box = ReferenceBox();
   box.half = true;  // trim keeps the y symmetry
   const PanelMesh mesh = MakeDeckedBox(box);
   const double L = box.length, B = box.beam, T = box.draft;
@@ -301,7 +278,7 @@ TEST(ClipHydrostaticsTest, DeckedBoxTrimMatchesWallSidedFormula) {
 
 TEST(ClipHydrostaticsTest, DeckedBoxCombinedAttitudeMatchesWallSidedPlaneIntegral) {
   for (bool half : {false, true}) {
-    Box box;
+    DeckedBoxSpec box = ReferenceBox();
     box.half = half;
     const PanelMesh mesh = MakeDeckedBox(box);
     const double L = box.length, B = box.beam, T = box.draft;
@@ -317,7 +294,7 @@ TEST(ClipHydrostaticsTest, DeckedBoxCombinedAttitudeMatchesWallSidedPlaneIntegra
 
 TEST(ClipHydrostaticsTest, DeckedBoxWithDeckOrBilgeImmersedMatchesSection) {
   // Large angles: the deck edge goes under and the bilge comes out (b tan 40 deg > F, T).
-  Box box;
+  DeckedBoxSpec box = ReferenceBox();
   const PanelMesh mesh = MakeDeckedBox(box);
   for (const Attitude& att : {Attitude{0.0, 40.0 * kDeg, 0.0}, Attitude{-0.3, 55.0 * kDeg, 0.0},
                               Attitude{0.2, -30.0 * kDeg, 0.0}, Attitude{0.0, 0.0, 20.0 * kDeg},
@@ -327,7 +304,7 @@ TEST(ClipHydrostaticsTest, DeckedBoxWithDeckOrBilgeImmersedMatchesSection) {
 }
 
 TEST(ClipHydrostaticsTest, CentrallySymmetricBodiesHoldHalfTheirVolume) {
-  Box box;
+  DeckedBoxSpec box = ReferenceBox();
   box.freeboard = box.draft;  // symmetric under p -> -p
   Cylinder cylinder;
   cylinder.freeboard = cylinder.draft;
@@ -351,7 +328,7 @@ TEST(ClipHydrostaticsTest, DefaultWaterlineSnapStaysWithinItsBound) {
   // At heel 7 deg, trim -60 deg a corner of the box lies within 1e-3 of an edge of the
   // waterline; the default clip moves it onto z = 0. The volume change is bounded by the snap
   // band times the wetted area (each moved vertex sweeps at most its panels' area).
-  Box box;
+  DeckedBoxSpec box = ReferenceBox();
   box.freeboard = box.draft;
   const PanelMesh mesh = MakeDeckedBox(box);
   const Attitude att{0.0, 7.0 * kDeg, -60.0 * kDeg};

@@ -138,18 +138,11 @@ absl::StatusOr<PanelMesh> ReadGdf(std::string_view bytes, std::string_view sourc
                                        : absl::StrFormat(" (panel %d has %d of its %d numbers)",
                                                          p + 1, got, kNumbersPerPanel)));
         }
-        const char axis_name = "xyz"[axis];
-        double value = 0.0;
-        if (!ParseDouble(token.text, &value)) {
+        std::string problem;
+        if (!io_internal::ParseCoordinate(token.text, axis, length_scale, &vertex[axis],
+                                          &problem)) {
           return LineError(source_name, token.line,
-                           absl::StrFormat("panel %d vertex %d: expected a number for %c, got %s",
-                                           p + 1, corner + 1, axis_name, Quote(token.text)));
-        }
-        if (!io_internal::ScaleCoordinate(value, length_scale, &vertex[axis])) {
-          return LineError(source_name, token.line,
-                           absl::StrFormat("panel %d vertex %d: %s", p + 1, corner + 1,
-                                           io_internal::CoordinateProblem(axis_name, token.text,
-                                                                          value, length_scale)));
+                           absl::StrFormat("panel %d vertex %d: %s", p + 1, corner + 1, problem));
         }
         if (axis == 0) vertex_line = token.line;
       }

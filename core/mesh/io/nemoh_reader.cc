@@ -14,7 +14,6 @@ namespace seaway::mesh {
 namespace {
 
 using io_internal::LineError;
-using io_internal::ParseDouble;
 using io_internal::ParseInteger;
 using io_internal::Quote;
 
@@ -91,19 +90,10 @@ absl::Status ReadNodes(io_internal::TextScanner& scanner, std::string_view sourc
     }
     Eigen::Vector3d vertex;
     for (int axis = 0; axis < 3; ++axis) {
-      const char axis_name = "xyz"[axis];
       const std::string_view token = tokens[static_cast<std::size_t>(axis) + 1];
-      double value = 0.0;
-      if (!ParseDouble(token, &value)) {
-        return LineError(source_name, line,
-                         absl::StrFormat("node %d: expected a number for %c, got %s", id, axis_name,
-                                         Quote(token)));
-      }
-      if (!io_internal::ScaleCoordinate(value, length_scale, &vertex[axis])) {
-        return LineError(
-            source_name, line,
-            absl::StrFormat("node %d: %s", id,
-                            io_internal::CoordinateProblem(axis_name, token, value, length_scale)));
+      std::string problem;
+      if (!io_internal::ParseCoordinate(token, axis, length_scale, &vertex[axis], &problem)) {
+        return LineError(source_name, line, absl::StrFormat("node %d: %s", id, problem));
       }
     }
     raw->vertices.push_back(vertex);

@@ -48,6 +48,21 @@ std::string CoordinateProblem(char axis, std::string_view token, double value,
       axis, Quote(token), value * length_scale, length_scale, kMaxCoordinateM);
 }
 
+bool ParseCoordinate(std::string_view token, int axis, double length_scale, double* scaled,
+                     std::string* problem) {
+  const char axis_name = "xyz"[axis];
+  double value = 0.0;
+  if (!ParseDouble(token, &value)) {
+    *problem = absl::StrFormat("expected a number for %c, got %s", axis_name, Quote(token));
+    return false;
+  }
+  if (!ScaleCoordinate(value, length_scale, scaled)) {
+    *problem = CoordinateProblem(axis_name, token, value, length_scale);
+    return false;
+  }
+  return true;
+}
+
 absl::StatusOr<PanelMesh> FinishMesh(RawMesh raw, std::string_view source_name) {
   Eigen::Vector3d lo = Eigen::Vector3d::Constant(kMaxCoordinateM);
   Eigen::Vector3d hi = Eigen::Vector3d::Constant(-kMaxCoordinateM);

@@ -44,6 +44,13 @@ absl::Status ValidateLengthScale(std::string_view source_name, double length_sca
 bool ScaleCoordinate(double value, double length_scale, double* scaled);
 std::string CoordinateProblem(char axis, std::string_view token, double value, double length_scale);
 
+// Parses `token`, the coordinate along `axis` (0, 1, 2 for x, y, z) of a vertex as written in a
+// text file, and scales it to metres (ParseDouble, then ScaleCoordinate). False if it is not a
+// number, not finite or out of range; *problem then says which, for the caller to prefix with
+// the file, line and vertex: "expected a number for y, got 'abc'" or a CoordinateProblem().
+bool ParseCoordinate(std::string_view token, int axis, double length_scale, double* scaled,
+                     std::string* problem);
+
 // Checks the symmetry flags against the vertices (a half mesh must lie on the kept side of its
 // plane), then welds with tolerance max(1e-9 * bounding-box diagonal, 1e-12) m, which also turns
 // quadrilaterals with a repeated corner into triangles.

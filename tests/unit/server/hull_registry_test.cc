@@ -1,32 +1,32 @@
 // The hull service's logic without gRPC: validation, content ids, defaults, persistence.
-#include <filesystem>
-#include <fstream>
-#include <sstream>
-#include <string>
+#include "server/hull_registry.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "server/hull_registry.h"
+#include <string>
+
 #include "storage/database.h"
+#include "tests/support/status_matchers.h"
+#include "tests/support/temp_dir.h"
+#include "tests/support/test_data.h"
 
 namespace seaway::server {
 namespace {
 
+using test_support::IsErrorWithMessage;
+using test_support::ReadTestDataFile;
 using ::testing::HasSubstr;
 
 class HullRegistryTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    std::string pattern = (std::filesystem::temp_directory_path() / "seaway-reg-XXXXXX").string();
-    dir_ = mkdtemp(pattern.data());
-    auto db = storage::Database::Open((dir_ / "seaway.sqlite").string());
+    auto db = storage::Database::Open(dir_.File("seaway.sqlite"));
     ASSERT_TRUE(db.ok()) << db.status();
     db_ = std::move(*db);
     store_ = std::make_unique<storage::HullStore>(db_.get());
     registry_ = std::make_unique<HullRegistry>(store_.get(), HullLimits{});
   }
-  void TearDown() override { std::filesystem::remove_all(dir_); }
 
   static v1::RegisterHullRequest Builtin(const std::string& name, const std::string& spec) {
     v1::RegisterHullRequest r;
@@ -36,7 +36,7 @@ class HullRegistryTest : public ::testing::Test {
   }
   std::size_t StoredCount() { return registry_->List()->size(); }
 
-  std::filesystem::path dir_;
+  test_support::TempDir dir_{"seaway-reg"};  // outlives the database it holds
   std::unique_ptr<storage::Database> db_;
   std::unique_ptr<storage::HullStore> store_;
   std::unique_ptr<HullRegistry> registry_;
@@ -101,9 +101,8 @@ TEST_F(HullRegistryTest, RejectedRequestsNameTheFieldAndStoreNothing) {
   cases.push_back({bad_format, "format"});
   for (const Case& c : cases) {
     auto result = registry_->Register(c.request);
-    ASSERT_FALSE(result.ok()) << c.expected;
+    ASSERT_THAT(result, IsErrorWithMessage(HasSubstr(c.expected))) << c.expected;
     EXPECT_EQ(result.status().code(), absl::StatusCode::kInvalidArgument) << result.status();
-    EXPECT_THAT(std::string(result.status().message()), HasSubstr(c.expected));
   }
   EXPECT_EQ(StoredCount(), 0u);
 }
@@ -120,19 +119,14 @@ TEST_F(HullRegistryTest, OversizedUploadIsResourceExhausted) {
 }
 
 TEST_F(HullRegistryTest, MeshUploadErrorsCarryFileAndLine) {
-  std::ifstream in(std::string(SEAWAY_TEST_DATA_DIR) + "/integration/truncated.gdf");
-  std::stringstream text;
-  text << in.rdbuf();
   v1::RegisterHullRequest r;
   r.set_name("t");
-  r.mutable_mesh()->set_data(text.str());
+  r.mutable_mesh()->set_data(ReadTestDataFile("integration/truncated.gdf"));
   r.mutable_mesh()->set_format(v1::MESH_FORMAT_GDF);
   r.mutable_mesh()->set_file_name("/home/user/ships/truncated.gdf");
-  auto result = registry_->Register(r);
-  ASSERT_FALSE(result.ok());
   // Only the base name is echoed; no client path leaks into messages.
-  EXPECT_THAT(std::string(result.status().message()), HasSubstr("truncated.gdf:"));
-  EXPECT_THAT(std::string(result.status().message()), ::testing::Not(HasSubstr("/home")));
+  ASSERT_THAT(registry_->Register(r),
+              IsErrorWithMessage(HasSubstr("truncated.gdf:"), ::testing::Not(HasSubstr("/home"))));
 }
 
 TEST_F(HullRegistryTest, BuiltinPhfTakesKgFromItsPublishedGm) {
