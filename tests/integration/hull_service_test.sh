@@ -77,6 +77,7 @@ within "$(echo "$re" | json_number volume_m3)" "$(echo "$show" | json_number vol
 within "$(echo "$re" | json_number gm_t_m)" 1.52 1e-6 || fail "re-imported GM differs"
 
 # --- restart: everything is still there ---
+count_stored=$(sw --json hull list | grep -o '"id":' | wc -l)
 stop_server
 grep -q "stopped" "$WORK/server.log" || fail "no clean shutdown line"
 if command -v sqlite3 >/dev/null; then
@@ -86,11 +87,11 @@ start_server "$WORK/data"
 again=$(sw --json hull show "$PHF_ID") || fail "PHF lost across restart"
 [ "$(echo "$again" | json_number volume_m3)" = "$(echo "$show" | json_number volume_m3)" ] \
   || fail "PHF changed across restart"
-[ "$(sw --json hull list | grep -o '"id":' | wc -l)" -eq "$count_after" ] || fail "count changed"
+[ "$(sw --json hull list | grep -o '"id":' | wc -l)" -eq "$count_stored" ] || fail "count changed"
 sw hull delete "$PHF_ID" >/dev/null || fail "delete"
 sw hull show "$PHF_ID" >/dev/null 2>&1 && fail "deleted hull still shown"
 stop_server
 
-# One request log line per request (7 requests, at least, name RegisterHull).
+# One request log line per request: this script sent 8 RegisterHull requests.
 [ "$(grep -c 'RegisterHull' "$WORK/server.log")" -ge 8 ] || fail "requests not logged"
 echo "hull_service_test: all checks passed"
