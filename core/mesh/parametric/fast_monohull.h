@@ -2,7 +2,8 @@
 // The two fast transom monohulls of de Jong & van Walree (FAST 2009), Table 1 (full scale):
 // "PHF" (Enlarged Ship Concept, parent hull form) and "AXE" (Axe Bow Concept). Both have the
 // same aft body and a flat vertical transom whose lower edge is known to the mesh (tagged
-// PanelTag::kTransom panels and PanelMesh::transom_edge()).
+// PanelTag::kTransom panels and PanelMesh::transom_edge(): the shell-transom edge from the keel
+// up to the deck, of which clipping keeps the wetted part).
 //
 // The paper gives particulars, not offsets; these are parametric forms fitted so that every
 // listed particular is met within 2% (see docs/hulls.md for the form and the fit).
@@ -14,6 +15,7 @@
 
 #include "absl/status/statusor.h"
 #include "core/mesh/panel_mesh.h"
+#include "core/mesh/parametric/fast_monohull_form.h"
 
 namespace seaway::mesh {
 
@@ -25,19 +27,24 @@ struct FastMonohullParticulars {
   double beam_wl_m;
   double max_draft_m;
   double volume_m3;
-  double wetted_area_m2;   // fitted to the wetted mesh area, transom face included
+  double wetted_area_m2;  // fitted to the wetted mesh area, transom face included
   double lcb_from_transom_m;
-  double gm_t_m;           // fixes the default KG
+  double gm_t_m;  // fixes the default KG
 };
 
 FastMonohullParticulars PublishedParticulars(FastMonohullKind kind);
 
 struct FastMonohullSpec {
   FastMonohullKind kind = FastMonohullKind::kPhf;
-  int panels = 800;           // target panel count of the full wetted hull, [8, 200000]
-  double freeboard_m = 2.0;   // height of the surface above the waterline, (0, 20]
+  int panels = 800;          // target panel count of the full wetted hull, [8, 200000]
+  double freeboard_m = 2.0;  // height of the surface above the waterline, (0, 20]
 };
 
+// The full hull surface of `spec.kind` (see the file comment). Errors: panels outside
+// [8, 200000], freeboard_m outside (0, 20] (InvalidArgument, naming the field and range).
 absl::StatusOr<PanelMesh> MakeFastMonohull(const FastMonohullSpec& spec);
+
+// The parametric form of `kind` with its parameters fitted to Table 1 (fast_monohull_form.h).
+FastMonohullForm FittedFastMonohullForm(FastMonohullKind kind);
 
 }  // namespace seaway::mesh
