@@ -88,6 +88,18 @@ absl::StatusOr<Hydrostatics> ComputeHydrostatics(const PanelMesh& wetted,
     AddTriangle(a, b, c, tag, m);
   });
 
+  // Integrands odd in y (x) cancel exactly over a mesh symmetric about y = 0 (x = 0): clear
+  // their round-off so that symmetric hulls report exact zeros (C34, C45, TCB, TCF, ...).
+  if (wetted.symmetry().about_y0) {
+    m.first.y() = 0.0;
+    m.wp_y = 0.0;
+    m.wp_xy = 0.0;
+  }
+  if (wetted.symmetry().about_x0) {
+    m.first.x() = 0.0;
+    m.wp_x = 0.0;
+    m.wp_xy = 0.0;
+  }
   Hydrostatics h;
   h.volume_estimates_m3 = m.volume;
   h.volume_m3 = m.volume.mean();
@@ -111,9 +123,6 @@ absl::StatusOr<Hydrostatics> ComputeHydrostatics(const PanelMesh& wetted,
   const double V = h.volume_m3;
   h.displacement_kg = rho * V;
   h.centre_of_buoyancy_m = m.first / V;
-  // y-symmetric integrands cancel exactly; clear the round-off for a clean report.
-  if (wetted.symmetry().about_y0) h.centre_of_buoyancy_m.y() = 0.0;
-  if (wetted.symmetry().about_x0) h.centre_of_buoyancy_m.x() = 0.0;
   h.wetted_area_m2 = m.area;
   h.transom_area_m2 = m.transom_area;
   h.waterplane_area_m2 = m.wp_area;

@@ -40,6 +40,20 @@ TEST(HydrostaticsPrimitivesTest, BoxBargeMatchesClosedForm) {
               kExactTolerance * rho_g * L * B * B * B);
 }
 
+TEST(HydrostaticsPrimitivesTest, SymmetryZerosAreExact) {
+  // A half mesh flagged symmetric about y = 0: every quantity odd in y is zero by symmetry,
+  // not merely small, so reports and later solvers see clean zeros.
+  auto mesh = MakeHemisphere({1.0, 600});
+  ASSERT_TRUE(mesh.ok()) << mesh.status();
+  auto h = ComputeHydrostatics(*mesh, {}, std::nullopt);
+  ASSERT_TRUE(h.ok()) << h.status();
+  EXPECT_EQ(h->centre_of_buoyancy_m.y(), 0.0);
+  EXPECT_EQ(h->waterplane_centroid_m.y(), 0.0);
+  EXPECT_EQ(h->restoring(2, 3), 0.0);
+  EXPECT_EQ(h->restoring(3, 4), 0.0);
+  EXPECT_EQ(h->restoring(4, 5), 0.0);
+}
+
 TEST(HydrostaticsPrimitivesTest, CylinderMatchesInscribedPrismExactly) {
   const double R = 2.0, T = 3.0;
   auto mesh = MakeVerticalCylinder({R, T, 800});
