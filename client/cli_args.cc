@@ -68,8 +68,8 @@ absl::StatusOr<std::vector<double>> ParseNumberList(const std::string& flag,
                                                     const std::string& text, std::size_t count) {
   std::vector<std::string> parts = absl::StrSplit(text, ',');
   if (parts.size() != count) {
-    return absl::InvalidArgumentError(absl::StrFormat(
-        "%s = '%s': expected %d comma-separated numbers", flag, text, count));
+    return absl::InvalidArgumentError(
+        absl::StrFormat("%s = '%s': expected %d comma-separated numbers", flag, text, count));
   }
   std::vector<double> numbers;
   for (const std::string& part : parts) {

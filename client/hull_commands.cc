@@ -12,8 +12,8 @@
 #include "absl/strings/str_format.h"
 #include "client/hull_printer.h"
 #include "client/json_writer.h"
-#include "seaway/v1/hull_service.grpc.pb.h"
 #include "grpc/health/v1/health.grpc.pb.h"
+#include "seaway/v1/hull_service.grpc.pb.h"
 
 namespace seaway::client {
 namespace {
@@ -33,6 +33,16 @@ absl::Status FromGrpc(const grpc::Status& s, const std::string& server) {
 void SetDeadline(grpc::ClientContext& rpc, const CommandContext& context) {
   rpc.set_deadline(std::chrono::system_clock::now() +
                    std::chrono::milliseconds(static_cast<long long>(context.timeout_s * 1000)));
+}
+
+// One unary call with the command's deadline; the status comes back as absl::Status.
+template <typename Stub, typename Request, typename Response>
+absl::Status Call(const CommandContext& context, Stub& stub,
+                  grpc::Status (Stub::*method)(grpc::ClientContext*, const Request&, Response*),
+                  const Request& request, Response* response) {
+  grpc::ClientContext rpc;
+  SetDeadline(rpc, context);
+  return FromGrpc((stub.*method)(&rpc, request, response), context.server);
 }
 
 absl::Status ReadLocalFile(const std::string& path, std::string* bytes) {
@@ -109,7 +119,8 @@ absl::Status Add(const CommandContext& context, const ParsedArgs& args,
   request.set_name(args.positional[1]);
   const bool has_mesh = args.Has("--mesh"), has_builtin = args.Has("--builtin");
   if (has_mesh == has_builtin) {
-    return absl::InvalidArgumentError("hull add: give exactly one of --mesh FILE or --builtin SPEC");
+    return absl::InvalidArgumentError(
+        "hull add: give exactly one of --mesh FILE or --builtin SPEC");
   }
   if (has_builtin) {
     request.set_builtin_spec(*args.Value("--builtin"));
@@ -138,10 +149,9 @@ absl::Status Add(const CommandContext& context, const ParsedArgs& args,
     if (!v.ok()) return v.status();
     request.mutable_environment()->set_gravity_m_s2(*v);
   }
-  grpc::ClientContext rpc;
-  SetDeadline(rpc, context);
   v1::RegisterHullResponse response;
-  if (absl::Status s = FromGrpc(stub.RegisterHull(&rpc, request, &response), context.server);
+  if (absl::Status s =
+          Call(context, stub, &v1::HullService::Stub::RegisterHull, request, &response);
       !s.ok()) {
     return s;
   }
@@ -164,10 +174,9 @@ absl::Status Show(const CommandContext& context, const ParsedArgs& args,
   if (args.positional.size() != 2) return absl::InvalidArgumentError("usage: seaway hull show ID");
   v1::GetHullRequest request;
   request.set_id(args.positional[1]);
-  grpc::ClientContext rpc;
-  SetDeadline(rpc, context);
   v1::Hull hull;
-  if (absl::Status s = FromGrpc(stub.GetHull(&rpc, request, &hull), context.server); !s.ok()) {
+  if (absl::Status s = Call(context, stub, &v1::HullService::Stub::GetHull, request, &hull);
+      !s.ok()) {
     return s;
   }
   if (context.json) {
@@ -183,10 +192,10 @@ absl::Status Show(const CommandContext& context, const ParsedArgs& args,
 absl::Status List(const CommandContext& context, const ParsedArgs& args,
                   v1::HullService::Stub& stub) {
   if (args.positional.size() != 1) return absl::InvalidArgumentError("usage: seaway hull list");
-  grpc::ClientContext rpc;
-  SetDeadline(rpc, context);
   v1::ListHullsResponse response;
-  if (absl::Status s = FromGrpc(stub.ListHulls(&rpc, {}, &response), context.server); !s.ok()) {
+  if (absl::Status s =
+          Call(context, stub, &v1::HullService::Stub::ListHulls, v1::ListHullsRequest{}, &response);
+      !s.ok()) {
     return s;
   }
   std::vector<v1::Hull> hulls(response.hulls().begin(), response.hulls().end());
@@ -223,10 +232,8 @@ absl::Status Export(const CommandContext& context, const ParsedArgs& args,
     return absl::InvalidArgumentError(
         absl::StrFormat("--format = '%s': allowed gdf, nemoh, vtk, vtp", format));
   }
-  grpc::ClientContext rpc;
-  SetDeadline(rpc, context);
   v1::ExportHullResponse response;
-  if (absl::Status s = FromGrpc(stub.ExportHull(&rpc, request, &response), context.server);
+  if (absl::Status s = Call(context, stub, &v1::HullService::Stub::ExportHull, request, &response);
       !s.ok()) {
     return s;
   }
@@ -253,10 +260,8 @@ absl::Status Delete(const CommandContext& context, const ParsedArgs& args,
   }
   v1::DeleteHullRequest request;
   request.set_id(args.positional[1]);
-  grpc::ClientContext rpc;
-  SetDeadline(rpc, context);
   v1::DeleteHullResponse response;
-  if (absl::Status s = FromGrpc(stub.DeleteHull(&rpc, request, &response), context.server);
+  if (absl::Status s = Call(context, stub, &v1::HullService::Stub::DeleteHull, request, &response);
       !s.ok()) {
     return s;
   }
@@ -283,11 +288,10 @@ absl::Status RunHullCommand(const CommandContext& context, const ParsedArgs& arg
 
 absl::Status RunHealthCommand(const CommandContext& context) {
   auto stub = grpc::health::v1::Health::NewStub(context.channel);
-  grpc::ClientContext rpc;
-  SetDeadline(rpc, context);
-  grpc::health::v1::HealthCheckRequest request;
   grpc::health::v1::HealthCheckResponse response;
-  if (absl::Status s = FromGrpc(stub->Check(&rpc, request, &response), context.server); !s.ok()) {
+  if (absl::Status s = Call(context, *stub, &grpc::health::v1::Health::Stub::Check,
+                            grpc::health::v1::HealthCheckRequest{}, &response);
+      !s.ok()) {
     return s;
   }
   const bool serving = response.status() == grpc::health::v1::HealthCheckResponse::SERVING;

@@ -1,10 +1,10 @@
 #pragma once
 // The `seaway hull ...` and `seaway health` commands over the wire API.
 
+#include <grpcpp/channel.h>
+
 #include <memory>
 #include <string>
-
-#include <grpcpp/channel.h>
 
 #include "absl/status/status.h"
 #include "client/cli_args.h"
@@ -13,7 +13,7 @@ namespace seaway::client {
 
 struct CommandContext {
   std::shared_ptr<grpc::Channel> channel;
-  std::string server;     // for messages
+  std::string server;  // for messages
   double timeout_s = 120.0;
   bool json = false;
 };

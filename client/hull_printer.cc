@@ -21,12 +21,14 @@ std::string FormatHullDetails(const v1::Hull& hull) {
   absl::StrAppendFormat(&out, "hull %s\n", hull.id());
   Row(out, "name", hull.name());
   Row(out, "source", hull.source());
-  Row(out, "panels", absl::StrFormat("%d stored%s, %d on the full hull", hull.panels(),
-                                     hull.symmetric_y() ? " (half hull, symmetric in y)" : "",
-                                     hull.panels_full_hull()));
-  Row(out, "transom edge", hull.transom_edge_segments() > 0
-                               ? absl::StrFormat("%d segments", hull.transom_edge_segments())
-                               : std::string("none"));
+  Row(out, "panels",
+      absl::StrFormat("%d stored%s, %d on the full hull", hull.panels(),
+                      hull.symmetric_y() ? " (half hull, symmetric in y)" : "",
+                      hull.panels_full_hull()));
+  Row(out, "transom edge",
+      hull.transom_edge_segments() > 0
+          ? absl::StrFormat("%d segments", hull.transom_edge_segments())
+          : std::string("none"));
   Row(out, "water density, gravity",
       absl::StrFormat("%.1f kg/m^3, %.4f m/s^2", hull.environment().water_density_kg_m3(),
                       hull.environment().gravity_m_s2()));
@@ -35,27 +37,27 @@ std::string FormatHullDetails(const v1::Hull& hull) {
   Row(out, "waterline beam B_wl", Length(p.beam_wl_m()));
   Row(out, "draft T", Length(p.draft_m()));
   out += "hydrostatics\n";
-  Row(out, "volume", absl::StrFormat("%.6g m^3 (estimates x, y, z: %.9g, %.9g, %.9g)",
-                                     h.volume_m3(), h.volume_estimates_m3().x(),
-                                     h.volume_estimates_m3().y(), h.volume_estimates_m3().z()));
+  Row(out, "volume",
+      absl::StrFormat("%.6g m^3 (estimates x, y, z: %.9g, %.9g, %.9g)", h.volume_m3(),
+                      h.volume_estimates_m3().x(), h.volume_estimates_m3().y(),
+                      h.volume_estimates_m3().z()));
   Row(out, "displacement", absl::StrFormat("%.6g t", h.displacement_kg() / 1000.0));
-  Row(out, "wetted area", absl::StrFormat("%.6g m^2 (transom %.4g m^2)", h.wetted_area_m2(),
-                                          h.transom_area_m2()));
-  Row(out, "LCB, TCB, VCB", absl::StrFormat("%.4f, %.4f, %.4f m", h.lcb_m(), h.tcb_m(),
-                                            h.vcb_m()));
+  Row(out, "wetted area",
+      absl::StrFormat("%.6g m^2 (transom %.4g m^2)", h.wetted_area_m2(), h.transom_area_m2()));
+  Row(out, "LCB, TCB, VCB", absl::StrFormat("%.4f, %.4f, %.4f m", h.lcb_m(), h.tcb_m(), h.vcb_m()));
   Row(out, "LCB from aft end of waterline", Length(p.lcb_from_aft_m()));
   Row(out, "waterplane area", absl::StrFormat("%.6g m^2", h.waterplane_area_m2()));
   Row(out, "LCF, TCF", absl::StrFormat("%.4f, %.4f m", h.lcf_m(), h.tcf_m()));
-  Row(out, "waterplane I_T, I_L", absl::StrFormat("%.6g, %.6g m^4", h.waterplane_it_m4(),
-                                                  h.waterplane_il_m4()));
-  Row(out, "KB, BM_T, BM_L", absl::StrFormat("%.4f, %.4f, %.4f m", h.kb_m(), h.bm_t_m(),
-                                             h.bm_l_m()));
-  Row(out, "mass", absl::StrFormat("%.6g t%s", h.mass_kg() / 1000.0,
-                                   h.mass_assumed() ? " (defaults assumed, see docs)" : ""));
-  Row(out, "centre of gravity", absl::StrFormat("(%.4f, %.4f, %.4f) m, KG %.4f m",
-                                                h.centre_of_gravity_m().x(),
-                                                h.centre_of_gravity_m().y(),
-                                                h.centre_of_gravity_m().z(), h.kg_m()));
+  Row(out, "waterplane I_T, I_L",
+      absl::StrFormat("%.6g, %.6g m^4", h.waterplane_it_m4(), h.waterplane_il_m4()));
+  Row(out, "KB, BM_T, BM_L",
+      absl::StrFormat("%.4f, %.4f, %.4f m", h.kb_m(), h.bm_t_m(), h.bm_l_m()));
+  Row(out, "mass",
+      absl::StrFormat("%.6g t%s", h.mass_kg() / 1000.0,
+                      h.mass_assumed() ? " (defaults assumed, see docs)" : ""));
+  Row(out, "centre of gravity",
+      absl::StrFormat("(%.4f, %.4f, %.4f) m, KG %.4f m", h.centre_of_gravity_m().x(),
+                      h.centre_of_gravity_m().y(), h.centre_of_gravity_m().z(), h.kg_m()));
   Row(out, "GM_T, GM_L", absl::StrFormat("%.4f, %.4f m", h.gm_t_m(), h.gm_l_m()));
   out += "restoring matrix C about the origin (SI: N/m, N, N m/rad; rows/cols 1..6)\n";
   for (int i = 0; i < 6 && h.restoring_size() == 36; ++i) {
@@ -68,8 +70,8 @@ std::string FormatHullDetails(const v1::Hull& hull) {
 }
 
 std::string FormatHullTable(const std::vector<v1::Hull>& hulls) {
-  std::string out = absl::StrFormat("%-12s  %-20s  %7s  %12s  %12s  %s\n", "ID", "NAME",
-                                    "PANELS", "VOLUME_M3", "GM_T_M", "SOURCE");
+  std::string out = absl::StrFormat("%-12s  %-20s  %7s  %12s  %12s  %s\n", "ID", "NAME", "PANELS",
+                                    "VOLUME_M3", "GM_T_M", "SOURCE");
   for (const v1::Hull& h : hulls) {
     absl::StrAppendFormat(&out, "%-12s  %-20s  %7d  %12.5g  %12.4f  %s\n", h.id().substr(0, 12),
                           h.name(), h.panels(), h.hydrostatics().volume_m3(),

@@ -19,11 +19,23 @@ constexpr int kExitUsage = 2;
 constexpr int kMaxMessageBytes = 512 << 20;
 
 const char* CodeName(absl::StatusCode code) {
-  static const std::string names[] = {
-      "OK",       "CANCELLED", "UNKNOWN",        "INVALID_ARGUMENT",    "DEADLINE_EXCEEDED",
-      "NOT_FOUND", "ALREADY_EXISTS", "PERMISSION_DENIED", "RESOURCE_EXHAUSTED",
-      "FAILED_PRECONDITION", "ABORTED", "OUT_OF_RANGE", "UNIMPLEMENTED", "INTERNAL",
-      "UNAVAILABLE", "DATA_LOSS", "UNAUTHENTICATED"};
+  static const std::string names[] = {"OK",
+                                      "CANCELLED",
+                                      "UNKNOWN",
+                                      "INVALID_ARGUMENT",
+                                      "DEADLINE_EXCEEDED",
+                                      "NOT_FOUND",
+                                      "ALREADY_EXISTS",
+                                      "PERMISSION_DENIED",
+                                      "RESOURCE_EXHAUSTED",
+                                      "FAILED_PRECONDITION",
+                                      "ABORTED",
+                                      "OUT_OF_RANGE",
+                                      "UNIMPLEMENTED",
+                                      "INTERNAL",
+                                      "UNAVAILABLE",
+                                      "DATA_LOSS",
+                                      "UNAUTHENTICATED"};
   const int c = static_cast<int>(code);
   return (c >= 0 && c <= 16) ? names[c].c_str() : "UNKNOWN";
 }
@@ -39,8 +51,8 @@ int Report(const absl::Status& status) {
 int main(int argc, char** argv) {
   using namespace seaway::client;
   const std::set<std::string> value_flags = {
-      "--server", "--timeout", "--mesh", "--format", "--scale", "--builtin", "--mass", "--lcg",
-      "--tcg",    "--vcg",     "--kg",   "--gyradius", "--rho", "--gravity", "--out"};
+      "--server", "--timeout", "--mesh", "--format",   "--scale", "--builtin", "--mass", "--lcg",
+      "--tcg",    "--vcg",     "--kg",   "--gyradius", "--rho",   "--gravity", "--out"};
   const std::set<std::string> switch_flags = {"--json", "--help", "-h"};
   absl::StatusOr<ParsedArgs> args =
       ParseArgs(std::vector<std::string>(argv + 1, argv + argc), value_flags, switch_flags);
@@ -56,8 +68,9 @@ int main(int argc, char** argv) {
 
   CommandContext context;
   const char* env_server = std::getenv("SEAWAY_SERVER");
-  context.server = args->Value("--server").value_or(
-      env_server != nullptr && *env_server != '\0' ? env_server : "127.0.0.1:50051");
+  context.server =
+      args->Value("--server")
+          .value_or(env_server != nullptr && *env_server != '\0' ? env_server : "127.0.0.1:50051");
   context.json = args->Has("--json");
   if (auto timeout = args->Value("--timeout")) {
     absl::StatusOr<double> t = ParseNumber("--timeout", *timeout);
@@ -71,8 +84,8 @@ int main(int argc, char** argv) {
   grpc::ChannelArguments channel_args;
   channel_args.SetMaxReceiveMessageSize(kMaxMessageBytes);
   channel_args.SetMaxSendMessageSize(kMaxMessageBytes);
-  context.channel = grpc::CreateCustomChannel(context.server, grpc::InsecureChannelCredentials(),
-                                              channel_args);
+  context.channel =
+      grpc::CreateCustomChannel(context.server, grpc::InsecureChannelCredentials(), channel_args);
 
   ParsedArgs rest = *args;
   const std::string command = rest.positional.front();

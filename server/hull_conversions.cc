@@ -80,9 +80,9 @@ absl::StatusOr<mesh::HydrostaticsOptions> ResolveEnvironment(const v1::Environme
   if (env.water_density_kg_m3() != 0.0) options.water_density_kg_m3 = env.water_density_kg_m3();
   if (env.gravity_m_s2() != 0.0) options.gravity_m_s2 = env.gravity_m_s2();
   if (!(options.water_density_kg_m3 >= 500.0 && options.water_density_kg_m3 <= 2000.0)) {
-    return absl::InvalidArgumentError(absl::StrFormat(
-        "environment.water_density_kg_m3 = %g: allowed [500, 2000] (0 = 1025)",
-        env.water_density_kg_m3()));
+    return absl::InvalidArgumentError(
+        absl::StrFormat("environment.water_density_kg_m3 = %g: allowed [500, 2000] (0 = 1025)",
+                        env.water_density_kg_m3()));
   }
   if (!(options.gravity_m_s2 >= 1.0 && options.gravity_m_s2 <= 30.0)) {
     return absl::InvalidArgumentError(absl::StrFormat(

@@ -26,14 +26,14 @@ constexpr std::size_t kMaxNameLength = 128;
 // A hull surface as built from the request, before checks.
 struct HullSource {
   mesh::PanelMesh surface;
-  std::string source;                     // "builtin:<canonical spec>" or "mesh:<fmt>:<file>"
-  std::optional<double> target_gm_t_m;    // a built-in hull's GM that fixes its KG
+  std::string source;                   // "builtin:<canonical spec>" or "mesh:<fmt>:<file>"
+  std::optional<double> target_gm_t_m;  // a built-in hull's GM that fixes its KG
 };
 
 absl::Status ValidateName(const std::string& name) {
   if (name.empty() || name.size() > kMaxNameLength) {
-    return absl::InvalidArgumentError(absl::StrFormat(
-        "name: length %d, allowed 1..%d characters", name.size(), kMaxNameLength));
+    return absl::InvalidArgumentError(
+        absl::StrFormat("name: length %d, allowed 1..%d characters", name.size(), kMaxNameLength));
   }
   for (unsigned char c : name) {
     if (c < 0x20 || c == 0x7F) {
@@ -60,8 +60,7 @@ absl::StatusOr<HullSource> BuildSource(const v1::RegisterHullRequest& request,
     case v1::RegisterHullRequest::kBuiltinSpec: {
       absl::StatusOr<mesh::BuiltinHull> hull = mesh::MakeBuiltinHull(request.builtin_spec());
       if (!hull.ok()) {
-        return absl::InvalidArgumentError(
-            absl::StrCat("builtin_spec: ", hull.status().message()));
+        return absl::InvalidArgumentError(absl::StrCat("builtin_spec: ", hull.status().message()));
       }
       return HullSource{std::move(hull->surface), "builtin:" + hull->canonical_spec,
                         hull->target_gm_t_m};
@@ -69,9 +68,9 @@ absl::StatusOr<HullSource> BuildSource(const v1::RegisterHullRequest& request,
     case v1::RegisterHullRequest::kMesh: {
       const v1::MeshUpload& upload = request.mesh();
       if (static_cast<std::int64_t>(upload.data().size()) > limits.max_mesh_bytes) {
-        return absl::ResourceExhaustedError(absl::StrFormat(
-            "mesh.data: %d bytes, the server's limit is %d", upload.data().size(),
-            limits.max_mesh_bytes));
+        return absl::ResourceExhaustedError(
+            absl::StrFormat("mesh.data: %d bytes, the server's limit is %d", upload.data().size(),
+                            limits.max_mesh_bytes));
       }
       if (upload.data().empty()) return absl::InvalidArgumentError("mesh.data: empty file");
       absl::StatusOr<mesh::MeshFileFormat> format = FromProto(upload.format(), false);
@@ -84,12 +83,12 @@ absl::StatusOr<HullSource> BuildSource(const v1::RegisterHullRequest& request,
             "mesh.length_scale = %g: allowed (0, 1000] (0 = 1)", upload.length_scale()));
       }
       const std::string file = DisplayFileName(upload.file_name());
-      absl::StatusOr<mesh::PanelMesh> surface =
-          mesh::ReadMesh(*format, upload.data(), file, scale);
+      absl::StatusOr<mesh::PanelMesh> surface = mesh::ReadMesh(*format, upload.data(), file, scale);
       if (!surface.ok()) return surface.status();
-      return HullSource{std::move(*surface),
-                        absl::StrCat("mesh:", std::string(mesh::MeshFileFormatName(*format)), ":", file),
-                        std::nullopt};
+      return HullSource{
+          std::move(*surface),
+          absl::StrCat("mesh:", std::string(mesh::MeshFileFormatName(*format)), ":", file),
+          std::nullopt};
     }
     default:
       return absl::InvalidArgumentError("source: give either builtin_spec or mesh");
@@ -105,8 +104,8 @@ absl::Status CheckFinite(const char* field, double value, double limit) {
 }
 
 absl::Status ValidateMass(const v1::MassProperties& m) {
-  if (m.has_mass_kg() && (!std::isfinite(m.mass_kg()) || !(m.mass_kg() > 0.0) ||
-                          m.mass_kg() > 1e10)) {
+  if (m.has_mass_kg() &&
+      (!std::isfinite(m.mass_kg()) || !(m.mass_kg() > 0.0) || m.mass_kg() > 1e10)) {
     return absl::InvalidArgumentError(
         absl::StrFormat("mass.mass_kg = %g: allowed (0, 1e10] kg", m.mass_kg()));
   }
@@ -175,9 +174,8 @@ std::string ContentId(const std::string& encoded_surface, const mesh::Hydrostati
     return present ? absl::StrFormat("%.17g", value) : std::string("-");
   };
   hasher.AddPart(absl::StrCat(
-      "mass=", optional_field(m.has_mass_kg(), m.mass_kg()),
-      " lcg=", optional_field(m.has_lcg_m(), m.lcg_m()),
-      " tcg=", optional_field(m.has_tcg_m(), m.tcg_m()),
+      "mass=", optional_field(m.has_mass_kg(), m.mass_kg()), " lcg=",
+      optional_field(m.has_lcg_m(), m.lcg_m()), " tcg=", optional_field(m.has_tcg_m(), m.tcg_m()),
       " vcg=", optional_field(m.has_vcg_m(), m.vcg_m()),
       " kg=", optional_field(m.has_kg_m(), m.kg_m()),
       absl::StrFormat(" k=%.17g,%.17g,%.17g", m.radii_of_gyration_m().x(),
@@ -218,10 +216,8 @@ absl::StatusOr<v1::RegisterHullResponse> HullRegistry::Register(
       mesh::ComputeHydrostatics(*wetted, *env, std::nullopt);
   if (!floating.ok()) return floating.status();
   mesh::MassProperties mass;
-  const bool mass_assumed =
-      ResolveMass(request.mass(), *floating, source->target_gm_t_m, &mass);
-  absl::StatusOr<mesh::Hydrostatics> hydrostatics =
-      mesh::ComputeHydrostatics(*wetted, *env, mass);
+  const bool mass_assumed = ResolveMass(request.mass(), *floating, source->target_gm_t_m, &mass);
+  absl::StatusOr<mesh::Hydrostatics> hydrostatics = mesh::ComputeHydrostatics(*wetted, *env, mass);
   if (!hydrostatics.ok()) return hydrostatics.status();
   hydrostatics->mass_assumed = mass_assumed;
 
@@ -288,8 +284,7 @@ absl::StatusOr<std::string> HullRegistry::Delete(const std::string& id) {
   return store_->Delete(id);
 }
 
-absl::StatusOr<v1::ExportHullResponse> HullRegistry::Export(
-    const v1::ExportHullRequest& request) {
+absl::StatusOr<v1::ExportHullResponse> HullRegistry::Export(const v1::ExportHullRequest& request) {
   absl::StatusOr<mesh::MeshFileFormat> format = FromProto(request.format(), true);
   if (!format.ok()) return format.status();
   absl::StatusOr<storage::HullRecord> record = store_->Get(request.id());
@@ -298,9 +293,8 @@ absl::StatusOr<v1::ExportHullResponse> HullRegistry::Export(
   if (!surface.ok()) return surface.status();
   absl::StatusOr<mesh::PanelMesh> wetted = mesh::ClipAtWaterplane(*surface, {});
   if (!wetted.ok()) return wetted.status();
-  absl::StatusOr<std::string> bytes =
-      mesh::WriteMesh(*wetted, *format, absl::StrCat("Seaway hull ", record->name, " ",
-                                                     record->id.substr(0, 12)));
+  absl::StatusOr<std::string> bytes = mesh::WriteMesh(
+      *wetted, *format, absl::StrCat("Seaway hull ", record->name, " ", record->id.substr(0, 12)));
   if (!bytes.ok()) return bytes.status();
   v1::ExportHullResponse response;
   response.set_data(std::move(*bytes));
@@ -308,7 +302,8 @@ absl::StatusOr<v1::ExportHullResponse> HullRegistry::Export(
   for (char c : record->name) {
     stem.push_back(absl::ascii_isalnum(static_cast<unsigned char>(c)) ? c : '_');
   }
-  response.set_suggested_name(absl::StrCat(stem, ".", std::string(mesh::MeshFileFormatName(*format))));
+  response.set_suggested_name(
+      absl::StrCat(stem, ".", std::string(mesh::MeshFileFormatName(*format))));
   return response;
 }
 

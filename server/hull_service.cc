@@ -15,10 +15,10 @@ grpc::Status HullServiceImpl::RegisterHull(grpc::ServerContext* context,
   absl::StatusOr<v1::RegisterHullResponse> result = registry_->Register(*request);
   if (!result.ok()) return log.Done(ToGrpcStatus(result.status()));
   *response = std::move(*result);
-  return log.Done(grpc::Status::OK,
-                  absl::StrFormat("id=%s %s panels=%d", response->hull().id().substr(0, 12),
-                                  response->created() ? "created" : "existing",
-                                  response->hull().panels()));
+  return log.Done(
+      grpc::Status::OK,
+      absl::StrFormat("id=%s %s panels=%d", response->hull().id().substr(0, 12),
+                      response->created() ? "created" : "existing", response->hull().panels()));
 }
 
 grpc::Status HullServiceImpl::GetHull(grpc::ServerContext* context,

@@ -14,11 +14,23 @@ RequestLog::RequestLog(std::string_view method, const grpc::ServerContext* conte
 
 grpc::Status RequestLog::Done(const grpc::Status& status, std::string_view detail) {
   const double ms = absl::ToDoubleMilliseconds(absl::Now() - start_);
-  static constexpr const char* kCodes[] = {
-      "OK",        "CANCELLED",          "UNKNOWN",      "INVALID_ARGUMENT",
-      "DEADLINE_EXCEEDED", "NOT_FOUND",  "ALREADY_EXISTS", "PERMISSION_DENIED",
-      "RESOURCE_EXHAUSTED", "FAILED_PRECONDITION", "ABORTED", "OUT_OF_RANGE",
-      "UNIMPLEMENTED", "INTERNAL", "UNAVAILABLE", "DATA_LOSS", "UNAUTHENTICATED"};
+  static constexpr const char* kCodes[] = {"OK",
+                                           "CANCELLED",
+                                           "UNKNOWN",
+                                           "INVALID_ARGUMENT",
+                                           "DEADLINE_EXCEEDED",
+                                           "NOT_FOUND",
+                                           "ALREADY_EXISTS",
+                                           "PERMISSION_DENIED",
+                                           "RESOURCE_EXHAUSTED",
+                                           "FAILED_PRECONDITION",
+                                           "ABORTED",
+                                           "OUT_OF_RANGE",
+                                           "UNIMPLEMENTED",
+                                           "INTERNAL",
+                                           "UNAVAILABLE",
+                                           "DATA_LOSS",
+                                           "UNAUTHENTICATED"};
   const int code = static_cast<int>(status.error_code());
   const char* code_name = (code >= 0 && code <= 16) ? kCodes[code] : "UNKNOWN";
   const std::string peer = context_ != nullptr ? context_->peer() : "-";
@@ -30,7 +42,8 @@ grpc::Status RequestLog::Done(const grpc::Status& status, std::string_view detai
 }
 
 void LogLine(std::string_view text) {
-  const std::string stamp = absl::FormatTime("%Y-%m-%dT%H:%M:%E3SZ", absl::Now(), absl::UTCTimeZone());
+  const std::string stamp =
+      absl::FormatTime("%Y-%m-%dT%H:%M:%E3SZ", absl::Now(), absl::UTCTimeZone());
   std::fprintf(stderr, "%s seaway-server: %.*s\n", stamp.c_str(), static_cast<int>(text.size()),
                text.data());
   std::fflush(stderr);

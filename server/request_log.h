@@ -1,10 +1,10 @@
 #pragma once
 // One log line per request on stderr: time, method, peer, gRPC code, duration, detail.
 
-#include <string_view>
-
 #include <grpcpp/server_context.h>
 #include <grpcpp/support/status.h>
+
+#include <string_view>
 
 #include "absl/time/clock.h"
 

@@ -52,8 +52,9 @@ absl::StatusOr<std::unique_ptr<Database>> Database::Open(const std::string& path
   }
   std::unique_ptr<Database> database(new Database(db, path));
   sqlite3_busy_timeout(db, 5000);
-  if (absl::Status s = ExecSql(db, "PRAGMA journal_mode=WAL; PRAGMA synchronous=FULL;"
-                                   "PRAGMA foreign_keys=ON;");
+  if (absl::Status s = ExecSql(db,
+                               "PRAGMA journal_mode=WAL; PRAGMA synchronous=FULL;"
+                               "PRAGMA foreign_keys=ON;");
       !s.ok()) {
     return absl::UnavailableError(
         absl::StrFormat("database '%s' is not usable: %s", path, s.message()));

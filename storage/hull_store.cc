@@ -25,8 +25,7 @@ HullRecord ReadRow(const Statement& s) {
 absl::Status ValidateIdText(std::string_view id) {
   if (id.size() < kMinIdPrefix || id.size() > 64) {
     return absl::InvalidArgumentError(absl::StrFormat(
-        "hull id '%s': give the full id or a prefix of %d to 64 hex characters", id,
-        kMinIdPrefix));
+        "hull id '%s': give the full id or a prefix of %d to 64 hex characters", id, kMinIdPrefix));
   }
   for (char c : id) {
     if (!absl::ascii_isxdigit(static_cast<unsigned char>(c)) || absl::ascii_isupper(c)) {

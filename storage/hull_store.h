@@ -17,12 +17,12 @@ namespace seaway::storage {
 inline constexpr std::size_t kMinIdPrefix = 8;
 
 struct HullRecord {
-  std::string id;               // content hash, 64 hex characters
+  std::string id;  // content hash, 64 hex characters
   std::string name;
-  std::string source;           // "builtin:<spec>" or "mesh:<format>:<file name>"
+  std::string source;  // "builtin:<spec>" or "mesh:<format>:<file name>"
   std::int64_t created_unix_ms = 0;
-  std::string surface;          // opaque encoded hull surface
-  std::string record;           // opaque serialised summary
+  std::string surface;  // opaque encoded hull surface
+  std::string record;   // opaque serialised summary
 };
 
 class HullStore {

@@ -41,16 +41,18 @@ absl::StatusOr<bool> Statement::Step() {
 
 std::string Statement::ColumnText(int column) const {
   const unsigned char* text = sqlite3_column_text(stmt_, column);
-  return text != nullptr ? std::string(reinterpret_cast<const char*>(text),
-                                       static_cast<std::size_t>(sqlite3_column_bytes(stmt_, column)))
-                         : std::string();
+  return text != nullptr
+             ? std::string(reinterpret_cast<const char*>(text),
+                           static_cast<std::size_t>(sqlite3_column_bytes(stmt_, column)))
+             : std::string();
 }
 
 std::string Statement::ColumnBlob(int column) const {
   const void* blob = sqlite3_column_blob(stmt_, column);
   const int size = sqlite3_column_bytes(stmt_, column);
-  return blob != nullptr ? std::string(static_cast<const char*>(blob), static_cast<std::size_t>(size))
-                         : std::string();
+  return blob != nullptr
+             ? std::string(static_cast<const char*>(blob), static_cast<std::size_t>(size))
+             : std::string();
 }
 
 std::int64_t Statement::ColumnInt64(int column) const {

@@ -1,10 +1,9 @@
 #include "core/mesh/hydrostatics.h"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <limits>
-
-#include <Eigen/Geometry>
 
 #include "absl/strings/str_format.h"
 
@@ -14,8 +13,8 @@ namespace {
 // Surface moments accumulated over the flat triangles of the full surface.
 struct SurfaceMoments {
   double area = 0.0, transom_area = 0.0;
-  Eigen::Vector3d volume = Eigen::Vector3d::Zero();   // int x_i n_i dS per axis
-  Eigen::Vector3d first = Eigen::Vector3d::Zero();    // int x_i^2 n_i / 2 dS per axis
+  Eigen::Vector3d volume = Eigen::Vector3d::Zero();  // int x_i n_i dS per axis
+  Eigen::Vector3d first = Eigen::Vector3d::Zero();   // int x_i^2 n_i / 2 dS per axis
   // Waterplane integrals as -int f n_z dS (the lid z = 0 closes the surface).
   double wp_area = 0.0, wp_x = 0.0, wp_y = 0.0, wp_x2 = 0.0, wp_y2 = 0.0, wp_xy = 0.0;
 };
@@ -45,8 +44,8 @@ void AddTriangle(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen
 
 absl::Status HydrostaticsOptions::Validate() const {
   if (!(water_density_kg_m3 > 0.0) || !std::isfinite(water_density_kg_m3)) {
-    return absl::InvalidArgumentError(absl::StrFormat(
-        "water_density_kg_m3 = %g: must be finite and > 0", water_density_kg_m3));
+    return absl::InvalidArgumentError(
+        absl::StrFormat("water_density_kg_m3 = %g: must be finite and > 0", water_density_kg_m3));
   }
   if (!(gravity_m_s2 > 0.0) || !std::isfinite(gravity_m_s2)) {
     return absl::InvalidArgumentError(
@@ -65,9 +64,9 @@ absl::Status MassProperties::Validate() const {
   }
   for (int i = 0; i < 3; ++i) {
     if (!(radii_of_gyration_m[i] >= 0.0) || !std::isfinite(radii_of_gyration_m[i])) {
-      return absl::InvalidArgumentError(absl::StrFormat(
-          "radii_of_gyration_m[%d] = %g: must be finite and >= 0 (0 = not given)", i,
-          radii_of_gyration_m[i]));
+      return absl::InvalidArgumentError(
+          absl::StrFormat("radii_of_gyration_m[%d] = %g: must be finite and >= 0 (0 = not given)",
+                          i, radii_of_gyration_m[i]));
     }
   }
   return absl::OkStatus();
@@ -83,10 +82,9 @@ absl::StatusOr<Hydrostatics> ComputeHydrostatics(const PanelMesh& wetted,
   if (wetted.empty()) return absl::InvalidArgumentError("hydrostatics: the mesh has no panels");
 
   SurfaceMoments m;
-  ForEachImageTriangle(wetted, [&m](const Eigen::Vector3d& a, const Eigen::Vector3d& b,
-                                    const Eigen::Vector3d& c, PanelTag tag) {
-    AddTriangle(a, b, c, tag, m);
-  });
+  ForEachImageTriangle(
+      wetted, [&m](const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c,
+                   PanelTag tag) { AddTriangle(a, b, c, tag, m); });
 
   // Integrands odd in y (x) cancel exactly over a mesh symmetric about y = 0 (x = 0): clear
   // their round-off so that symmetric hulls report exact zeros (C34, C45, TCB, TCF, ...).

@@ -9,9 +9,8 @@
 // matrix is about that origin, modes 1..6 = surge, sway, heave, roll, pitch, yaw, rotations
 // right-handed (positive pitch = bow down), as WAMIT's C(i,j).
 
-#include <optional>
-
 #include <Eigen/Core>
+#include <optional>
 
 #include "absl/status/status.h"
 #include "absl/status/statusor.h"
@@ -38,14 +37,14 @@ struct MassProperties {
 };
 
 struct Hydrostatics {
-  double volume_m3 = 0.0;                  // mean of the three estimates
-  Eigen::Vector3d volume_estimates_m3;     // int x n_x dS, int y n_y dS, int z n_z dS
-  double displacement_kg = 0.0;            // rho * volume
-  Eigen::Vector3d centre_of_buoyancy_m;    // (LCB, TCB, VCB), mesh frame
-  double wetted_area_m2 = 0.0;             // all wetted panels, transom face included
-  double transom_area_m2 = 0.0;            // wetted panels tagged kTransom
+  double volume_m3 = 0.0;                // mean of the three estimates
+  Eigen::Vector3d volume_estimates_m3;   // int x n_x dS, int y n_y dS, int z n_z dS
+  double displacement_kg = 0.0;          // rho * volume
+  Eigen::Vector3d centre_of_buoyancy_m;  // (LCB, TCB, VCB), mesh frame
+  double wetted_area_m2 = 0.0;           // all wetted panels, transom face included
+  double transom_area_m2 = 0.0;          // wetted panels tagged kTransom
   double waterplane_area_m2 = 0.0;
-  Eigen::Vector2d waterplane_centroid_m;   // (LCF, TCF)
+  Eigen::Vector2d waterplane_centroid_m;  // (LCF, TCF)
   // Waterplane second moments about the origin (for the restoring matrix), m^4.
   double waterplane_x2_m4 = 0.0;  // int x^2 dA
   double waterplane_y2_m4 = 0.0;  // int y^2 dA
@@ -53,15 +52,15 @@ struct Hydrostatics {
   // About axes through the waterplane centroid, m^4: I_T about the x-parallel axis, I_L about y.
   double waterplane_it_m4 = 0.0;
   double waterplane_il_m4 = 0.0;
-  double keel_z_m = 0.0;   // lowest vertex, mesh frame
-  double kb_m = 0.0;       // VCB above the keel
-  double bm_t_m = 0.0;     // I_T / V
-  double bm_l_m = 0.0;     // I_L / V
-  MassProperties mass;     // the properties used below
+  double keel_z_m = 0.0;      // lowest vertex, mesh frame
+  double kb_m = 0.0;          // VCB above the keel
+  double bm_t_m = 0.0;        // I_T / V
+  double bm_l_m = 0.0;        // I_L / V
+  MassProperties mass;        // the properties used below
   bool mass_assumed = false;  // true when mass = rho V and G = (LCB, TCB, 0) were assumed
-  double kg_m = 0.0;       // VCG above the keel
-  double gm_t_m = 0.0;     // VCB + BM_T - VCG
-  double gm_l_m = 0.0;     // VCB + BM_L - VCG
+  double kg_m = 0.0;          // VCG above the keel
+  double gm_t_m = 0.0;        // VCB + BM_T - VCG
+  double gm_l_m = 0.0;        // VCB + BM_L - VCG
   Eigen::Matrix<double, 6, 6> restoring;  // SI (N/m, N, N m/rad), about the origin
 };
 

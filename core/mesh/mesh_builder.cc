@@ -49,8 +49,7 @@ void MeshBuilder::AddTransomEdge(const Eigen::Vector3d& a, const Eigen::Vector3d
 }
 
 PanelMesh MeshBuilder::Build(MeshSymmetry symmetry) const {
-  const PanelMesh welded =
-      PanelMesh(corners_, panels_, symmetry, transom_).Welded(weld_tolerance_);
+  const PanelMesh welded = PanelMesh(corners_, panels_, symmetry, transom_).Welded(weld_tolerance_);
   // Drop panels that collapsed below three distinct corners, then unused vertices.
   std::vector<Panel> kept;
   for (const Panel& p : welded.panels()) {

@@ -4,9 +4,8 @@
 // quadrilaterals with a repeated corner become triangles, and panels that collapse to a line
 // or a point are dropped.
 
-#include <vector>
-
 #include <Eigen/Core>
+#include <vector>
 
 #include "core/mesh/panel_mesh.h"
 

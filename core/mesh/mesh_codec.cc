@@ -81,9 +81,9 @@ absl::StatusOr<PanelMesh> DecodeMesh(std::string_view bytes) {
                                  std::uint64_t{n_panels} * kPanelBytes +
                                  std::uint64_t{n_edges} * kEdgeBytes;
   if (expected != bytes.size()) {
-    return absl::DataLossError(absl::StrFormat(
-        "stored mesh: %u vertices, %u panels, %u edges need %u bytes, blob has %u", n_vertices,
-        n_panels, n_edges, expected, bytes.size()));
+    return absl::DataLossError(
+        absl::StrFormat("stored mesh: %u vertices, %u panels, %u edges need %u bytes, blob has %u",
+                        n_vertices, n_panels, n_edges, expected, bytes.size()));
   }
   std::vector<Eigen::Vector3d> vertices(n_vertices);
   for (std::uint32_t v = 0; v < n_vertices; ++v) {

@@ -1,12 +1,11 @@
 #include "core/mesh/panel_mesh.h"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
-#include <unordered_map>
 #include <tuple>
+#include <unordered_map>
 #include <utility>
-
-#include <Eigen/Geometry>
 
 namespace seaway::mesh {
 namespace {
@@ -115,7 +114,9 @@ PanelMesh PanelMesh::Welded(double tolerance) const {
   using Cell = std::tuple<long long, long long, long long>;
   struct CellHash {
     std::size_t operator()(const Cell& c) const {
-      const auto mix = [](long long v) { return static_cast<std::size_t>(v) * 0x9E3779B97F4A7C15ull; };
+      const auto mix = [](long long v) {
+        return static_cast<std::size_t>(v) * 0x9E3779B97F4A7C15ull;
+      };
       return mix(std::get<0>(c)) ^ (mix(std::get<1>(c)) >> 1) ^ (mix(std::get<2>(c)) << 1);
     }
   };
@@ -133,8 +134,8 @@ PanelMesh PanelMesh::Welded(double tolerance) const {
     for (long long dx = -1; dx <= 1 && found == kNoVertex; ++dx) {
       for (long long dy = -1; dy <= 1 && found == kNoVertex; ++dy) {
         for (long long dz = -1; dz <= 1 && found == kNoVertex; ++dz) {
-          auto it = grid.find(
-              {std::get<0>(cell) + dx, std::get<1>(cell) + dy, std::get<2>(cell) + dz});
+          auto it =
+              grid.find({std::get<0>(cell) + dx, std::get<1>(cell) + dy, std::get<2>(cell) + dz});
           if (it == grid.end()) continue;
           for (std::int32_t candidate : it->second) {
             if ((merged[static_cast<std::size_t>(candidate)] - q).norm() <= tolerance) {

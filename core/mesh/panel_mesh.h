@@ -9,12 +9,11 @@
 // y = 0 holds only the half with y >= 0 and is never mirrored silently; code that needs the
 // full surface asks for it (ForEachImageTriangle, Mirrored).
 
+#include <Eigen/Core>
 #include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 namespace seaway::mesh {
 
@@ -60,8 +59,8 @@ class PanelMesh {
   // vertices: V points, metres. panels: indices into vertices. transom_edge: the wetted-hull
   // edges where the hull ends aft at the transom (empty for hulls without one).
   // The caller guarantees indices are in range (readers validate before constructing).
-  PanelMesh(std::vector<Eigen::Vector3d> vertices, std::vector<Panel> panels,
-            MeshSymmetry symmetry, std::vector<Edge> transom_edge = {});
+  PanelMesh(std::vector<Eigen::Vector3d> vertices, std::vector<Panel> panels, MeshSymmetry symmetry,
+            std::vector<Edge> transom_edge = {});
 
   const std::vector<Eigen::Vector3d>& vertices() const { return vertices_; }
   const std::vector<Panel>& panels() const { return panels_; }

@@ -41,9 +41,9 @@ absl::Status ValidateLength(const char* field, double value_m) {
 
 absl::Status ValidatePanelCount(int panels) {
   if (panels < kMinPanels || panels > kMaxPanels) {
-    return absl::InvalidArgumentError(absl::StrFormat(
-        "panels = %d: must be in [%d, %d] (full-hull target count)", panels, kMinPanels,
-        kMaxPanels));
+    return absl::InvalidArgumentError(
+        absl::StrFormat("panels = %d: must be in [%d, %d] (full-hull target count)", panels,
+                        kMinPanels, kMaxPanels));
   }
   return absl::OkStatus();
 }
@@ -125,20 +125,22 @@ absl::StatusOr<PanelMesh> MakeBoxBarge(const BoxBargeSpec& spec) {
     return g;
   };
   // Side y = b, normal +y: rows along x, columns downward in z.
-  builder.AddGrid(grid(nx, nz, [&](double s, double t) {
-    return Eigen::Vector3d(-0.5 * L + L * s, b, -T * t);
-  }), /*flip=*/false);
+  builder.AddGrid(
+      grid(nx, nz,
+           [&](double s, double t) { return Eigen::Vector3d(-0.5 * L + L * s, b, -T * t); }),
+      /*flip=*/false);
   // Bottom z = -T, normal -z: rows along x, columns in y from 0 to b.
-  builder.AddGrid(grid(nx, ny, [&](double s, double t) {
-    return Eigen::Vector3d(-0.5 * L + L * s, b * t, -T);
-  }), /*flip=*/true);
+  builder.AddGrid(
+      grid(nx, ny,
+           [&](double s, double t) { return Eigen::Vector3d(-0.5 * L + L * s, b * t, -T); }),
+      /*flip=*/true);
   // Bow x = L/2, normal +x; stern x = -L/2, normal -x: rows in y, columns downward.
-  builder.AddGrid(grid(ny, nz, [&](double s, double t) {
-    return Eigen::Vector3d(0.5 * L, b * s, -T * t);
-  }), /*flip=*/true);
-  builder.AddGrid(grid(ny, nz, [&](double s, double t) {
-    return Eigen::Vector3d(-0.5 * L, b * s, -T * t);
-  }), /*flip=*/false);
+  builder.AddGrid(
+      grid(ny, nz, [&](double s, double t) { return Eigen::Vector3d(0.5 * L, b * s, -T * t); }),
+      /*flip=*/true);
+  builder.AddGrid(
+      grid(ny, nz, [&](double s, double t) { return Eigen::Vector3d(-0.5 * L, b * s, -T * t); }),
+      /*flip=*/false);
   return builder.Build(MeshSymmetry{false, true});
 }
 
