@@ -165,10 +165,11 @@ bool ResolveMass(const v1::MassProperties& m, const mesh::Hydrostatics& floating
 // The content id: SHA-256 over the encoded surface and every setting that changes results.
 // The name is not part of it: the same hull under another name is the same hull.
 std::string ContentId(const std::string& encoded_surface, const mesh::HydrostaticsOptions& env,
-                      const v1::MassProperties& m) {
+                      const v1::MassProperties& m, std::optional<double> target_gm_t_m) {
   storage::ContentHasher hasher;
   hasher.AddPart("seaway.hull.v1");
   hasher.AddPart(encoded_surface);
+  hasher.AddPart(target_gm_t_m ? absl::StrFormat("target_gm_t=%.17g", *target_gm_t_m) : "-");
   hasher.AddPart(absl::StrFormat("rho=%.17g g=%.17g", env.water_density_kg_m3, env.gravity_m_s2));
   auto optional_field = [](bool present, double value) {
     return present ? absl::StrFormat("%.17g", value) : std::string("-");
@@ -212,18 +213,19 @@ absl::StatusOr<v1::RegisterHullResponse> HullRegistry::Register(
       request.source_case() == v1::RegisterHullRequest::kMesh ? source->surface : *wetted;
   if (absl::Status s = mesh::CheckMeshQuality(checked, quality); !s.ok()) return s;
 
-  absl::StatusOr<mesh::Hydrostatics> floating =
+  absl::StatusOr<mesh::Hydrostatics> hydrostatics =
       mesh::ComputeHydrostatics(*wetted, *env, std::nullopt);
-  if (!floating.ok()) return floating.status();
-  mesh::MassProperties mass;
-  const bool mass_assumed = ResolveMass(request.mass(), *floating, source->target_gm_t_m, &mass);
-  absl::StatusOr<mesh::Hydrostatics> hydrostatics = mesh::ComputeHydrostatics(*wetted, *env, mass);
   if (!hydrostatics.ok()) return hydrostatics.status();
+  mesh::MassProperties mass;
+  const bool mass_assumed =
+      ResolveMass(request.mass(), *hydrostatics, source->target_gm_t_m, &mass);
+  if (absl::Status s = mass.Validate(); !s.ok()) return s;
+  mesh::ApplyMassProperties(mass, *env, *hydrostatics);
   hydrostatics->mass_assumed = mass_assumed;
 
   storage::HullRecord record;
   record.surface = mesh::EncodeMesh(source->surface);
-  record.id = ContentId(record.surface, *env, request.mass());
+  record.id = ContentId(record.surface, *env, request.mass(), source->target_gm_t_m);
   record.name = request.name();
   record.source = source->source;
   record.created_unix_ms = absl::ToUnixMillis(absl::Now());

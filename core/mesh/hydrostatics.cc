@@ -116,10 +116,8 @@ absl::StatusOr<Hydrostatics> ComputeHydrostatics(const PanelMesh& wetted,
         m.volume.x(), m.volume.y(), m.volume.z(), spread / h.volume_m3,
         options.volume_estimate_tolerance));
   }
-  const double rho = options.water_density_kg_m3;
-  const double g = options.gravity_m_s2;
   const double V = h.volume_m3;
-  h.displacement_kg = rho * V;
+  h.displacement_kg = options.water_density_kg_m3 * V;
   h.centre_of_buoyancy_m = m.first / V;
   h.wetted_area_m2 = m.area;
   h.transom_area_m2 = m.transom_area;
@@ -140,31 +138,43 @@ absl::StatusOr<Hydrostatics> ComputeHydrostatics(const PanelMesh& wetted,
   h.bm_l_m = h.waterplane_il_m4 / V;
 
   if (mass.has_value()) {
-    h.mass = *mass;
+    ApplyMassProperties(*mass, options, h);
   } else {
-    h.mass.mass_kg = h.displacement_kg;
-    h.mass.centre_of_gravity_m =
-        Eigen::Vector3d(h.centre_of_buoyancy_m.x(), h.centre_of_buoyancy_m.y(), 0.0);
+    MassProperties floating;
+    floating.mass_kg = h.displacement_kg;
+    floating.centre_of_gravity_m << h.centre_of_buoyancy_m.x(), h.centre_of_buoyancy_m.y(), 0.0;
+    ApplyMassProperties(floating, options, h);
     h.mass_assumed = true;
   }
-  const Eigen::Vector3d G = h.mass.centre_of_gravity_m;
-  const double mg = h.mass.mass_kg * g;
-  h.kg_m = G.z() - h.keel_z_m;
-  h.gm_t_m = zB + h.bm_t_m - G.z();
-  h.gm_l_m = zB + h.bm_l_m - G.z();
+  return h;
+}
 
+void ApplyMassProperties(const MassProperties& mass, const HydrostaticsOptions& options,
+                         Hydrostatics& h) {
+  const double rho = options.water_density_kg_m3;
+  const double g = options.gravity_m_s2;
+  const double V = h.volume_m3;
+  const Eigen::Vector3d& B = h.centre_of_buoyancy_m;
+  h.mass = mass;
+  h.mass_assumed = false;
+  const Eigen::Vector3d& G = mass.centre_of_gravity_m;
+  const double mg = mass.mass_kg * g;
+  h.kg_m = G.z() - h.keel_z_m;
+  h.gm_t_m = B.z() + h.bm_t_m - G.z();
+  h.gm_l_m = B.z() + h.bm_l_m - G.z();
+  // Waterplane first moments int x dA, int y dA (exact zeros by symmetry carry over).
+  const double wp_x = h.waterplane_area_m2 * h.waterplane_centroid_m.x();
+  const double wp_y = h.waterplane_area_m2 * h.waterplane_centroid_m.y();
   Eigen::Matrix<double, 6, 6>& C = h.restoring;
   C.setZero();
-  const Eigen::Vector3d& B = h.centre_of_buoyancy_m;
-  C(2, 2) = rho * g * m.wp_area;
-  C(2, 3) = C(3, 2) = rho * g * m.wp_y;
-  C(2, 4) = C(4, 2) = -rho * g * m.wp_x;
-  C(3, 3) = rho * g * (m.wp_y2 + V * B.z()) - mg * G.z();
-  C(3, 4) = C(4, 3) = -rho * g * m.wp_xy;
+  C(2, 2) = rho * g * h.waterplane_area_m2;
+  C(2, 3) = C(3, 2) = rho * g * wp_y;
+  C(2, 4) = C(4, 2) = -rho * g * wp_x;
+  C(3, 3) = rho * g * (h.waterplane_y2_m4 + V * B.z()) - mg * G.z();
+  C(3, 4) = C(4, 3) = -rho * g * h.waterplane_xy_m4;
   C(3, 5) = -rho * g * V * B.x() + mg * G.x();
-  C(4, 4) = rho * g * (m.wp_x2 + V * B.z()) - mg * G.z();
+  C(4, 4) = rho * g * (h.waterplane_x2_m4 + V * B.z()) - mg * G.z();
   C(4, 5) = -rho * g * V * B.y() + mg * G.y();
-  return h;
 }
 
 }  // namespace seaway::mesh

@@ -72,4 +72,10 @@ absl::StatusOr<Hydrostatics> ComputeHydrostatics(const PanelMesh& wetted,
                                                  const HydrostaticsOptions& options,
                                                  const std::optional<MassProperties>& mass);
 
+// Replaces the mass properties of `h` (computed with the same `options`) by `mass`, a valid
+// MassProperties, and recomputes what depends on them: KG, GM_T, GM_L and the restoring matrix.
+// Sets mass_assumed = false. The geometry-only quantities are unchanged.
+void ApplyMassProperties(const MassProperties& mass, const HydrostaticsOptions& options,
+                         Hydrostatics& h);
+
 }  // namespace seaway::mesh

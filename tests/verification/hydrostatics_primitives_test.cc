@@ -40,6 +40,36 @@ TEST(HydrostaticsPrimitivesTest, BoxBargeMatchesClosedForm) {
               kExactTolerance * rho_g * L * B * B * B);
 }
 
+TEST(HydrostaticsPrimitivesTest, MassPropertiesEnterGmAndRestoringAsWamitDefines) {
+  const double L = 12.0, B = 4.0, T = 1.5;
+  auto mesh = MakeBoxBarge({L, B, T, 400});
+  ASSERT_TRUE(mesh.ok()) << mesh.status();
+  HydrostaticsOptions options;
+  MassProperties mass;
+  mass.mass_kg = 0.9 * options.water_density_kg_m3 * L * B * T;  // not in equilibrium: allowed
+  mass.centre_of_gravity_m = {0.7, 0.0, 0.5};
+  auto h = ComputeHydrostatics(*mesh, options, mass);
+  ASSERT_TRUE(h.ok()) << h.status();
+  const double rho_g = options.water_density_kg_m3 * options.gravity_m_s2;
+  const double mg = mass.mass_kg * options.gravity_m_s2;
+  const double V = L * B * T;
+  const double scale = rho_g * L * B * B * B;
+  EXPECT_NEAR(h->gm_t_m, -T / 2 + B * B / (12 * T) - 0.5, kExactTolerance * B);
+  EXPECT_NEAR(h->kg_m, T + 0.5, kExactTolerance * T);
+  EXPECT_NEAR(h->restoring(3, 3), rho_g * (L * B * B * B / 12 - V * T / 2) - mg * 0.5,
+              kExactTolerance * scale);
+  EXPECT_NEAR(h->restoring(3, 5), mg * 0.7, kExactTolerance * scale);  // x_B = 0
+  EXPECT_EQ(h->restoring(5, 3), 0.0);  // WAMIT: C64 = C65 = 0
+  EXPECT_FALSE(h->mass_assumed);
+  // Applying the same mass to free-floating hydrostatics gives the same result.
+  auto floating = ComputeHydrostatics(*mesh, options, std::nullopt);
+  ASSERT_TRUE(floating.ok()) << floating.status();
+  EXPECT_TRUE(floating->mass_assumed);
+  ApplyMassProperties(mass, options, *floating);
+  EXPECT_TRUE(floating->restoring.isApprox(h->restoring, 1e-14));
+  EXPECT_DOUBLE_EQ(floating->gm_l_m, h->gm_l_m);
+}
+
 TEST(HydrostaticsPrimitivesTest, SymmetryZerosAreExact) {
   // A half mesh flagged symmetric about y = 0: every quantity odd in y is zero by symmetry,
   // not merely small, so reports and later solvers see clean zeros.
