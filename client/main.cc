@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "absl/status/status.h"
 #include "absl/strings/str_format.h"
 #include "client/cli_args.h"
 #include "client/hull_commands.h"
@@ -18,30 +19,8 @@ constexpr int kExitError = 1;
 constexpr int kExitUsage = 2;
 constexpr int kMaxMessageBytes = 512 << 20;
 
-const char* CodeName(absl::StatusCode code) {
-  static const std::string names[] = {"OK",
-                                      "CANCELLED",
-                                      "UNKNOWN",
-                                      "INVALID_ARGUMENT",
-                                      "DEADLINE_EXCEEDED",
-                                      "NOT_FOUND",
-                                      "ALREADY_EXISTS",
-                                      "PERMISSION_DENIED",
-                                      "RESOURCE_EXHAUSTED",
-                                      "FAILED_PRECONDITION",
-                                      "ABORTED",
-                                      "OUT_OF_RANGE",
-                                      "UNIMPLEMENTED",
-                                      "INTERNAL",
-                                      "UNAVAILABLE",
-                                      "DATA_LOSS",
-                                      "UNAUTHENTICATED"};
-  const int c = static_cast<int>(code);
-  return (c >= 0 && c <= 16) ? names[c].c_str() : "UNKNOWN";
-}
-
 int Report(const absl::Status& status) {
-  std::fprintf(stderr, "seaway: error: %s: %.*s\n", CodeName(status.code()),
+  std::fprintf(stderr, "seaway: error: %s: %.*s\n", absl::StatusCodeToString(status.code()).c_str(),
                static_cast<int>(status.message().size()), status.message().data());
   return kExitError;
 }

@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <string>
 
+#include "absl/status/status.h"
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_format.h"
 #include "absl/time/time.h"
@@ -14,25 +15,9 @@ RequestLog::RequestLog(std::string_view method, const grpc::ServerContext* conte
 
 grpc::Status RequestLog::Done(const grpc::Status& status, std::string_view detail) {
   const double ms = absl::ToDoubleMilliseconds(absl::Now() - start_);
-  static constexpr const char* kCodes[] = {"OK",
-                                           "CANCELLED",
-                                           "UNKNOWN",
-                                           "INVALID_ARGUMENT",
-                                           "DEADLINE_EXCEEDED",
-                                           "NOT_FOUND",
-                                           "ALREADY_EXISTS",
-                                           "PERMISSION_DENIED",
-                                           "RESOURCE_EXHAUSTED",
-                                           "FAILED_PRECONDITION",
-                                           "ABORTED",
-                                           "OUT_OF_RANGE",
-                                           "UNIMPLEMENTED",
-                                           "INTERNAL",
-                                           "UNAVAILABLE",
-                                           "DATA_LOSS",
-                                           "UNAUTHENTICATED"};
-  const int code = static_cast<int>(status.error_code());
-  const char* code_name = (code >= 0 && code <= 16) ? kCodes[code] : "UNKNOWN";
+  // gRPC and absl share the canonical code numbering; absl names them.
+  const std::string code_name =
+      absl::StatusCodeToString(static_cast<absl::StatusCode>(status.error_code()));
   const std::string peer = context_ != nullptr ? context_->peer() : "-";
   std::string line = absl::StrFormat("%s %s %s %.1fms", method_, peer, code_name, ms);
   if (!status.ok()) absl::StrAppend(&line, " ", status.error_message());
