@@ -77,6 +77,9 @@ int main(int argc, char** argv) {
   grpc::EnableDefaultHealthCheckService(true);
   grpc::ServerBuilder builder;
   int port = 0;
+  // Without this gRPC sets SO_REUSEPORT, and a second server on the same port would silently
+  // share its traffic (and its clients) with the first.
+  builder.AddChannelArgument(GRPC_ARG_ALLOW_REUSEPORT, 0);
   builder.AddListeningPort(options->listen, grpc::InsecureServerCredentials(), &port);
   builder.SetMaxReceiveMessageSize(static_cast<int>(options->limits.max_mesh_bytes + (1 << 20)));
   builder.RegisterService(&hull_service);

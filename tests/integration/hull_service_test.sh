@@ -23,6 +23,11 @@ within() { awk -v a="$1" -v b="$2" -v r="$3" 'BEGIN { d = a - b; if (d < 0) d = 
 
 start_server "$WORK/data"
 
+# A second server on the same port must fail, not share the port (gRPC's SO_REUSEPORT).
+second=$("$SERVER_BIN" --listen "$SEAWAY_SERVER" --data-dir "$WORK/other" 2>&1) \
+  && fail "a second server started on the busy port $SEAWAY_SERVER"
+echo "$second" | grep -q "cannot listen" || fail "busy port: unclear message: $second"
+
 # --- built-in hull: register, the same again, show ---
 out=$(sw --json hull add "PHF" --builtin phf) || fail "hull add phf: $out"
 echo "$out" | grep -q '"created":true' || fail "first registration not created: $out"
