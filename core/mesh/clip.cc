@@ -112,16 +112,10 @@ std::vector<std::array<Id, 4>> SplitPolygon(const std::vector<Eigen::Vector3d>& 
   return best;
 }
 
-// Puts coordinates within `tolerance` of the symmetry planes that are about to be mirrored
-// exactly on them, so that PanelMesh::Mirrored shares those vertices between the halves.
-PanelMesh MirroredWithSharedPlane(const PanelMesh& surface, MeshSymmetry to_mirror,
-                                  double tolerance) {
-  std::vector<Eigen::Vector3d> vertices = surface.vertices();
-  for (Eigen::Vector3d& v : vertices) {
-    if (to_mirror.about_x0 && std::abs(v.x()) <= tolerance) v.x() = 0.0;
-    if (to_mirror.about_y0 && std::abs(v.y()) <= tolerance) v.y() = 0.0;
-  }
-  return PanelMesh(std::move(vertices), surface.panels(), to_mirror, surface.transom_edge())
+// Makes the images about the planes in `to_mirror` explicit (and only those). Mirrored() puts
+// vertices within round-off of a plane on it, so the halves share their seam.
+PanelMesh MirroredAbout(const PanelMesh& surface, MeshSymmetry to_mirror) {
+  return PanelMesh(surface.vertices(), surface.panels(), to_mirror, surface.transom_edge())
       .Mirrored();
 }
 
@@ -277,7 +271,7 @@ absl::StatusOr<PanelMesh> ClipAtWaterplane(const PanelMesh& surface, const Attit
   const MeshSymmetry to_mirror{in.about_x0 && !kept.about_x0, in.about_y0 && !kept.about_y0};
   PanelMesh mirrored;
   const bool mirror = to_mirror.about_x0 || to_mirror.about_y0;
-  if (mirror) mirrored = MirroredWithSharedPlane(surface, to_mirror, snap);
+  if (mirror) mirrored = MirroredAbout(surface, to_mirror);
   const PanelMesh& body = mirror ? mirrored : surface;
 
   // Position the vertices; side = -1 below, 0 on, +1 above the waterplane.

@@ -77,7 +77,8 @@ class PanelMesh {
   }
 
   // The same mesh with the symmetry images made explicit (orientation kept outward); the
-  // result has no symmetry flags. Vertices on a symmetry plane are shared, not duplicated.
+  // result has no symmetry flags. Vertices on a symmetry plane (within 1e-10 of the largest
+  // coordinate magnitude) are put exactly on it and shared by both halves, not duplicated.
   PanelMesh Mirrored() const;
 
   // Applies p -> rotation * p + translation to every vertex (a rigid motion), keeping panels,
