@@ -9,6 +9,8 @@
 # | seaway::storage | SQLite (C API), Abseil, OpenSSL (SHA-256) | core, gRPC                       |
 # | seaway::server  | core, proto, storage, gRPC                | client                           |
 # | seaway::client  | proto, gRPC                               | core, storage, server            |
+# | tools/ (CLIs)   | core                                      | proto, storage, server, client   |
+# | bench/          | core, Google Benchmark                    | proto, storage, server, client   |
 cmake_minimum_required(VERSION 3.25)
 project(seaway VERSION 0.1.0 LANGUAGES CXX)
 
@@ -23,9 +25,18 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(SEAWAY_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+# The Green-function and influence-table loops are vectorised for the CPU that builds them (CI
+# builds and runs on the same machine). Turn off to build a portable x86-64 binary.
+option(SEAWAY_NATIVE "Optimise for the build machine's CPU (-march=native)" ON)
 option(SEAWAY_BUILD_TESTS "Build the test suite" ON)
+# Benchmarks (bench/): on by default when Google Benchmark is installed (libbenchmark-dev).
+find_package(benchmark 1.7 CONFIG QUIET)
+option(SEAWAY_BUILD_BENCHMARKS "Build the Google Benchmark programs in bench/" ${benchmark_FOUND})
 
 add_compile_options(-Wall -Wextra -Wpedantic)
+if(SEAWAY_NATIVE)
+  add_compile_options(-march=native)
+endif()
 if(SEAWAY_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
@@ -44,6 +55,15 @@ add_subdirectory(proto)
 add_subdirectory(storage)
 add_subdirectory(server)
 add_subdirectory(client)
+add_subdirectory(tools)
+
+if(SEAWAY_BUILD_BENCHMARKS)
+  if(NOT benchmark_FOUND)
+    message(FATAL_ERROR "SEAWAY_BUILD_BENCHMARKS is ON but Google Benchmark was not found "
+                        "(install libbenchmark-dev, or configure with -DSEAWAY_BUILD_BENCHMARKS=OFF)")
+  endif()
+  add_subdirectory(bench)
+endif()
 
 if(SEAWAY_BUILD_TESTS)
   enable_testing()

@@ -9,6 +9,7 @@ packages=(
   libabsl-dev libssl-dev
   libsqlite3-dev sqlite3
   libgtest-dev libgmock-dev libbenchmark-dev
+  python3
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -1,7 +1,8 @@
 # Test suite. One executable per *_test.cc; the folder gives the CTest label:
 #   unit/          fast checks of one unit (unit/server: the server's logic without gRPC)
 #   verification/  against analytic solutions and published data (tests/data/reference)
-#   integration/   real seaway-server on loopback with a real SQLite file (shell drivers)
+#   integration/   real seaway-server on loopback with a real SQLite file (shell drivers), and
+#                  the tools/ binaries end to end (python3 drivers, registered at the end)
 include(GoogleTest)
 
 set(SEAWAY_TEST_DATA_DIR ${CMAKE_CURRENT_SOURCE_DIR}/data)
@@ -30,3 +31,16 @@ foreach(script ${integration_scripts})
            ${SEAWAY_TEST_DATA_DIR})
   set_tests_properties(${name} PROPERTIES LABELS integration TIMEOUT 300)
 endforeach()
+
+# seaway-green (tools/green): the row parser's unit test links the tool's library; two drivers
+# pipe rows through the binary (python3, stdlib only).
+target_link_libraries(green_csv_test PRIVATE seaway::green_csv)
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME seaway_green_reference_test
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/verification/seaway_green_reference_test.py
+                 $<TARGET_FILE:seaway-green> ${SEAWAY_TEST_DATA_DIR}/reference/green_function_reference.csv)
+set_tests_properties(seaway_green_reference_test PROPERTIES LABELS verification TIMEOUT 120)
+add_test(NAME seaway_green_cli_test
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/integration/seaway_green_cli_test.py
+                 $<TARGET_FILE:seaway-green>)
+set_tests_properties(seaway_green_cli_test PROPERTIES LABELS integration TIMEOUT 120)

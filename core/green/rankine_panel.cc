@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/green/rankine_far_field.h"
+
 namespace seaway::green {
 namespace {
 
@@ -14,29 +16,17 @@ constexpr double kOnPlaneFraction = 1e-13;
 // An edge of length below this fraction of the diameter is a collapsed corner (degenerate quad).
 constexpr double kCollapsedEdgeFraction = 1e-14;
 
-}  // namespace
-
-RankinePanelIntegrals IntegrateRankinePanel(const std::array<Eigen::Vector3d, 4>& corners,
-                                            int corner_count, const Eigen::Vector3d& field_point) {
+// The exact edge sums over the prepared panel.
+RankinePanelIntegrals ExactEdgeSums(const RankinePanelFrame& frame,
+                                    const Eigen::Vector3d& field_point) {
   RankinePanelIntegrals out;
-  const int nc = corner_count == 3 ? 3 : 4;
-  // Unit normal and centre (mean of the corners), metres.
-  Eigen::Vector3d normal = nc == 3 ? (corners[1] - corners[0]).cross(corners[2] - corners[0])
-                                   : (corners[2] - corners[0]).cross(corners[3] - corners[1]);
-  const double twice_area = normal.norm();
-  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
-  for (int k = 0; k < nc; ++k) centre += corners[k];
-  centre /= nc;
-  double diameter = 0.0;
-  for (int i = 0; i < nc; ++i) {
-    for (int j = i + 1; j < nc; ++j)
-      diameter = std::max(diameter, (corners[i] - corners[j]).norm());
-  }
-  if (!(twice_area > 0.0) || !(diameter > 0.0)) return out;
-  normal /= twice_area;
+  const int nc = frame.corner_count;
+  const Eigen::Vector3d& normal = frame.normal;
+  const double diameter = frame.diameter;
+  const std::array<Eigen::Vector3d, 4>& plane = frame.plane;  // relative to the centre, m
 
   // Corners relative to p, projected onto the mean plane; z = height of p above that plane.
-  Eigen::Vector3d pc = field_point - centre;  // metres, p relative to the centre
+  Eigen::Vector3d pc = field_point - frame.centre;  // metres, p relative to the centre
   double z = normal.dot(pc);
   if (std::abs(z) <= kOnPlaneFraction * diameter) {
     pc -= z * normal;
@@ -44,12 +34,9 @@ RankinePanelIntegrals IntegrateRankinePanel(const std::array<Eigen::Vector3d, 4>
   }
   const double abs_z = std::abs(z);
   const double sigma = z < 0.0 ? -1.0 : 1.0;  // z = 0: the limit from the side n points to
-  std::array<Eigen::Vector3d, 4> plane;       // projected corners relative to the centre, m
   std::array<Eigen::Vector3d, 4> rel;         // q_k - p, metres
   std::array<double, 4> dist;                 // |q_k - p|, metres
   for (int k = 0; k < nc; ++k) {
-    const Eigen::Vector3d c = corners[k] - centre;
-    plane[k] = c - normal.dot(c) * normal;
     rel[k] = plane[k] - pc;
     dist[k] = rel[k].norm();
   }
@@ -103,6 +90,31 @@ RankinePanelIntegrals IntegrateRankinePanel(const std::array<Eigen::Vector3d, 4>
   out.source_gradient = -edge_sum_mq - dipole * normal;
   out.dipole_gradient = -ring;
   return out;
+}
+
+}  // namespace
+
+RankinePanelIntegrals IntegrateRankinePanel(const RankinePanelFrame& frame,
+                                            const Eigen::Vector3d& field_point) {
+  const double ratio = (field_point - frame.centre).norm() / frame.diameter;
+  const int order = RankineFarFieldOrder(ratio);
+  return order > 0 ? IntegrateRankinePanelGauss(frame, field_point, order)
+                   : ExactEdgeSums(frame, field_point);
+}
+
+RankinePanelIntegrals IntegrateRankinePanel(const std::array<Eigen::Vector3d, 4>& corners,
+                                            int corner_count, const Eigen::Vector3d& field_point) {
+  RankinePanelFrame frame;
+  if (!MakeRankinePanelFrame(corners, corner_count, &frame)) return RankinePanelIntegrals();
+  return IntegrateRankinePanel(frame, field_point);
+}
+
+RankinePanelIntegrals IntegrateRankinePanelExact(const std::array<Eigen::Vector3d, 4>& corners,
+                                                 int corner_count,
+                                                 const Eigen::Vector3d& field_point) {
+  RankinePanelFrame frame;
+  if (!MakeRankinePanelFrame(corners, corner_count, &frame)) return RankinePanelIntegrals();
+  return ExactEdgeSums(frame, field_point);
 }
 
 RankinePanelIntegrals IntegrateRankinePanel(const mesh::PanelMesh& mesh, int panel,

@@ -49,7 +49,7 @@ constexpr std::array<TermFactors, kMaxSeriesTerms> kTermFactors = MakeTermFactor
 
 }  // namespace
 
-TransientKernel EvaluateTransientSeries(double mu, double beta) {
+TransientSeriesValues EvaluateTransientSeries(double mu, double beta) {
   const double beta2 = beta * beta;
   // Coefficient of P_(n+1) in F_beta: a_n = 2 (-1)^n (n+1)!/(2n)! beta^(2n). The other columns
   // follow: F (and F_mu) coefficient c_n = a_n beta/(2n+1), F_betabeta coefficient
@@ -93,7 +93,7 @@ TransientKernel EvaluateTransientSeries(double mu, double beta) {
     dp_prev = dp;
     dp = dp_next;
   }
-  return TransientKernel{f, f_beta, f_betabeta, f_mu};
+  return TransientSeriesValues{f, f_beta, f_betabeta, f_mu};
 }
 
 }  // namespace seaway::green

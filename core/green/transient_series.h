@@ -49,7 +49,7 @@ namespace seaway::green {
 inline constexpr double kSeriesBetaMax = 5.0;
 
 // Nondimensional kernel values at one (mu, beta); see the file comment for definitions.
-struct TransientKernel {
+struct TransientSeriesValues {
   double F;           // F(mu, beta)
   double F_beta;      // dF/dbeta at fixed mu
   double F_betabeta;  // d2F/dbeta2 at fixed mu
@@ -59,6 +59,6 @@ struct TransientKernel {
 // Evaluates the Legendre series at mu in [0, 1], beta in [0, kSeriesBetaMax]. Arguments outside
 // that region are not checked here (hot path): mu outside [0, 1] is meaningless, and beta above
 // kSeriesBetaMax loses accuracy as described above (beyond about 11.3 the term cap truncates too).
-TransientKernel EvaluateTransientSeries(double mu, double beta);
+TransientSeriesValues EvaluateTransientSeries(double mu, double beta);
 
 }  // namespace seaway::green

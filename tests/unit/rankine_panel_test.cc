@@ -1,13 +1,18 @@
-// Exact Rankine panel integrals: plane limits, closed forms, gradients against finite
-// differences, and triangle / degenerate-quad consistency.
+// Rankine panel integrals: plane limits, closed forms, gradients against finite differences,
+// triangle / degenerate-quad consistency, continuity of the far-field switch, and the image
+// panel's reflection identity and signs.
 #include "core/green/rankine_panel.h"
 
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <vector>
+
+#include "core/green/rankine_far_field.h"
+#include "core/green/rankine_image_panel.h"
 
 namespace seaway::green {
 namespace {
@@ -164,11 +169,14 @@ TEST(RankinePanelTest, TriangleEqualsQuadWithCollapsedCorner) {
                                       {tri[0], tri[1], tri[1], tri[2]}};
   const std::vector<Vector3d> points = {
       {0.4, 0.3, 0.1}, {2.0, 1.0, -1.0}, {0.5, 0.4, 0.1}, {-1.0, 0.2, 0.3}, {0.45, 0.4, 0.1667}};
+  // The exact edge sums: the far field (used for {2, 1, -1}) maps the triangle and the
+  // collapsed quads differently onto its Gauss rule; the verification test checks collapsed
+  // quads against quadrature there.
   double worst = 0.0;
   for (const Corners& quad : quads) {
     for (const Vector3d& p : points) {
-      const auto a = IntegrateRankinePanel(tri, 3, p);
-      const auto b = IntegrateRankinePanel(quad, 4, p);
+      const auto a = IntegrateRankinePanelExact(tri, 3, p);
+      const auto b = IntegrateRankinePanelExact(quad, 4, p);
       const double e =
           std::max({std::abs(a.source - b.source) / std::abs(a.source),
                     std::abs(a.dipole - b.dipole) / std::max(1.0, std::abs(a.dipole)),
@@ -179,6 +187,149 @@ TEST(RankinePanelTest, TriangleEqualsQuadWithCollapsedCorner) {
     }
   }
   std::printf("worst triangle vs degenerate quad relative difference: %.2e\n", worst);
+}
+
+// Relative difference of two results, each quantity relative to max(|a|, natural scale
+// A / rho^k) (k = 1, 2, 2, 3), as in the verification tests: D and gradient components vanish
+// at some points.
+double RelativeDifference(const RankinePanelIntegrals& a, const RankinePanelIntegrals& b,
+                          double area, double rho) {
+  return std::max({std::abs(a.source - b.source) / std::max(std::abs(a.source), area / rho),
+                   (a.source_gradient - b.source_gradient).norm() /
+                       std::max(a.source_gradient.norm(), area / (rho * rho)),
+                   std::abs(a.dipole - b.dipole) / std::max(std::abs(a.dipole), area / (rho * rho)),
+                   (a.dipole_gradient - b.dipole_gradient).norm() /
+                       std::max(a.dipole_gradient.norm(), area / (rho * rho * rho))});
+}
+
+TEST(RankinePanelTest, FarFieldOrderFollowsTheTiers) {
+  EXPECT_EQ(RankineFarFieldOrder(0.0), 0);
+  EXPECT_EQ(RankineFarFieldOrder(kRankineFarFieldRatio * (1 - 1e-15)), 0);
+  EXPECT_GT(RankineFarFieldOrder(kRankineFarFieldRatio), 0);
+  EXPECT_EQ(RankineFarFieldOrder(1e300), kRankineFarFieldTiers.front().gauss_order);
+  // Tiers run from far to near with rising order; the nearest bound is the switch ratio.
+  for (std::size_t i = 1; i < kRankineFarFieldTiers.size(); ++i) {
+    EXPECT_LT(kRankineFarFieldTiers[i].min_distance_ratio,
+              kRankineFarFieldTiers[i - 1].min_distance_ratio);
+    EXPECT_GT(kRankineFarFieldTiers[i].gauss_order, kRankineFarFieldTiers[i - 1].gauss_order);
+  }
+  EXPECT_EQ(kRankineFarFieldTiers.back().min_distance_ratio, kRankineFarFieldRatio);
+}
+
+TEST(RankinePanelTest, FarFieldSwitchIsContinuous) {
+  // Just inside and just outside every switch distance (exact sums -> 6 x 6 Gauss, and each
+  // Gauss order to the next), in 200 directions, for quads, a triangle, a thin quad and a
+  // triangle stored as a collapsed quad. The two sides are each within 4e-11 of the truth
+  // (rankine_far_field.h), so 1e-10 flags a misplaced tier; the issue asks 1e-8.
+  constexpr double kSwitchContinuity = 1e-10;
+  // Relative step across the switch: the integrals change by ~1e-13 x 3 over it, and the
+  // computed ratio |p - centre| / D has round-off ~1e-16, so the step straddles the switch.
+  constexpr double kStraddle = 1e-13;
+  const Corners tri = Triangle();
+  const std::vector<std::pair<Corners, int>> panels = {
+      {UnitSquare(), 4},
+      {TiltedQuad(), 4},
+      {tri, 3},
+      {{Vector3d(0, 0, 0), Vector3d(10, 0, 0), Vector3d(10, 1, 0), Vector3d(0, 1, 0)}, 4},
+      {{tri[0], tri[1], tri[2], tri[2]}, 4}};
+  double worst = 0.0;
+  for (const auto& [c, nc] : panels) {
+    Vector3d centre = Vector3d::Zero();
+    for (int k = 0; k < nc; ++k) centre += c[k];
+    centre /= nc;
+    double size = 0.0;
+    for (int i = 0; i < nc; ++i)
+      for (int j = 0; j < nc; ++j) size = std::max(size, (c[i] - c[j]).norm());
+    const Vector3d normal =
+        nc == 3 ? (c[1] - c[0]).cross(c[2] - c[0]) : (c[2] - c[0]).cross(c[3] - c[1]);
+    const double area = normal.norm() / 2;
+    for (const RankineFarFieldTier& tier : kRankineFarFieldTiers) {
+      const double ratio = tier.min_distance_ratio;
+      for (int k = 0; k < 200; ++k) {
+        const double zeta = std::cos(kPi * (k + 0.5) / 200), phi = 2.399963229728653 * k;
+        const double s = std::sqrt(1 - zeta * zeta);
+        const Vector3d dir(s * std::cos(phi), s * std::sin(phi), zeta);
+        const Vector3d inner = centre + ratio * (1 - kStraddle) * size * dir;
+        const Vector3d outer = centre + ratio * (1 + kStraddle) * size * dir;
+        ASSERT_NE(RankineFarFieldOrder((inner - centre).norm() / size),
+                  RankineFarFieldOrder((outer - centre).norm() / size));
+        const double e =
+            RelativeDifference(IntegrateRankinePanel(c, nc, inner),
+                               IntegrateRankinePanel(c, nc, outer), area, ratio * size);
+        EXPECT_LT(e, kSwitchContinuity) << ratio << " " << dir.transpose();
+        worst = std::max(worst, e);
+      }
+    }
+  }
+  std::printf("worst relative jump across the far-field switches: %.2e\n", worst);
+}
+
+TEST(RankinePanelTest, ImagePanelEqualsDirectPanelAtReflectedPoint) {
+  // S'(p) = S(M p), D'(p) = D(M p), grad S'(p) = M grad S(M p), grad D'(p) = M grad D(M p),
+  // M = diag(1, 1, -1). Quads: the same node set or edges in reverse order, so round-off only.
+  // Triangles: the image collapses a different corner in the Gauss rule, so the two sides
+  // differ by the far-field error (each within 4e-11 of the truth).
+  constexpr double kImageIdentity = 1e-10;
+  const Eigen::Vector3d m(1, 1, -1);
+  const Corners tri = Triangle();
+  const Corners quad = TiltedQuad();
+  const Vector3d shift(0, 0, -1.2);  // below the free surface
+  const std::vector<std::pair<Corners, int>> panels = {
+      {{quad[0] + shift, quad[1] + shift, quad[2] + shift, quad[3] + shift}, 4},
+      {{tri[0] + shift, tri[1] + shift, tri[2] + shift, tri[3]}, 3},
+      // Vertical side panel touching z = 0, normal -y.
+      {{Vector3d(0, 0, -1), Vector3d(1, 0, -1), Vector3d(1, 0, 0), Vector3d(0, 0, 0)}, 4}};
+  const std::vector<Vector3d> points = {{0.5, -0.05, -0.01}, {0.4, 0.3, -0.6}, {1.5, -1.0, -2.0},
+                                        {-2.0, 3.0, -0.5},   {5.0, 4.0, -3.0}, {-30, 20, -10},
+                                        {0.5, 0.5, -0.02}};
+  double worst = 0.0;
+  for (const auto& [c, nc] : panels) {
+    const double area =
+        (nc == 3 ? (c[1] - c[0]).cross(c[2] - c[0]) : (c[2] - c[0]).cross(c[3] - c[1])).norm() / 2;
+    for (const Vector3d& p : points) {
+      const RankinePanelIntegrals image = IntegrateRankineImagePanel(c, nc, p);
+      RankinePanelIntegrals mirrored = IntegrateRankinePanel(c, nc, p.cwiseProduct(m));
+      mirrored.source_gradient = mirrored.source_gradient.cwiseProduct(m);
+      mirrored.dipole_gradient = mirrored.dipole_gradient.cwiseProduct(m);
+      const double e = RelativeDifference(image, mirrored, area, std::max(1.0, p.norm()));
+      EXPECT_LT(e, kImageIdentity) << nc << " " << p.transpose();
+      worst = std::max(worst, e);
+    }
+  }
+  std::printf("worst image vs reflected-point relative difference: %.2e\n", worst);
+}
+
+TEST(RankinePanelTest, ImagePanelSignsFollowTheReflectedNormal) {
+  // A bottom panel at z = -1 (normal -z, into the fluid below); its image lies at z = +1 with
+  // normal n' = +z. Seen from far below, p = (0.5, 0.5, -50): D = +A/49^2 (p on the side n
+  // points to), D' = -A/51^2 (p behind the image), S' = A/51; monopole terms to O(1/r^2).
+  constexpr double kMonopole = 1e-3;  // (L / r)^2 ~ 4e-4 relative
+  const Corners bottom = {Vector3d(0, 0, -1), Vector3d(0, 1, -1), Vector3d(1, 1, -1),
+                          Vector3d(1, 0, -1)};
+  const Vector3d p(0.5, 0.5, -50);
+  const RankinePanelIntegrals direct = IntegrateRankinePanel(bottom, 4, p);
+  const RankinePanelIntegrals image = IntegrateRankineImagePanel(bottom, 4, p);
+  EXPECT_NEAR(direct.dipole * 49 * 49, 1.0, kMonopole);
+  EXPECT_NEAR(image.dipole * 51 * 51, -1.0, kMonopole);
+  EXPECT_NEAR(image.source * 51, 1.0, kMonopole);
+  // grad_p of 1/|p - q'| points from p towards the image: +z here.
+  EXPECT_GT(image.source_gradient.z(), 0.0);
+  // For p on z = 0 the kernel 1/r - 1/r' vanishes for every source point q, and so does its
+  // derivative along n at q: S = S' and D = D' there (both D < 0: p is behind the panel).
+  const Vector3d on_surface(0.3, 0.7, 0.0);
+  const RankinePanelIntegrals real_s = IntegrateRankinePanel(bottom, 4, on_surface);
+  const RankinePanelIntegrals image_s = IntegrateRankineImagePanel(bottom, 4, on_surface);
+  EXPECT_NEAR(real_s.source, image_s.source, kRoundOff);
+  EXPECT_NEAR(real_s.dipole, image_s.dipole, kRoundOff);
+  EXPECT_LT(real_s.dipole, 0.0);
+}
+
+TEST(RankinePanelTest, ImageMeshOverloadUsesStoredCorners) {
+  const Corners sq = UnitSquare();
+  mesh::PanelMesh m({sq[0], sq[1], sq[2], sq[3]}, {mesh::Panel{{0, 1, 2, 3}}}, {});
+  const Vector3d p(0.2, 0.7, -0.4);
+  EXPECT_EQ(IntegrateRankineImagePanel(m, 0, p).source,
+            IntegrateRankineImagePanel(sq, 4, p).source);
 }
 
 TEST(RankinePanelTest, MeshOverloadUsesStoredCorners) {

@@ -72,7 +72,7 @@ std::vector<ReferenceRow> ReadReferenceTable() {
   return rows;
 }
 
-std::array<double, 4> Columns(const TransientKernel& k) {
+std::array<double, 4> Columns(const TransientSeriesValues& k) {
   return {k.F, k.F_beta, k.F_betabeta, k.F_mu};
 }
 
@@ -136,7 +136,7 @@ TEST(TransientSeriesTest, MatchesDawsonClosedFormOnVerticalLine) {
     const double q = 2.0 - beta * beta;
     const std::array<double, 3> exact = {beta + q * d, 1.0 - 2.0 * beta * d + 0.5 * q * d1,
                                          -2.0 * d - 2.0 * beta * d1 + 0.25 * q * d2};
-    const TransientKernel k = EvaluateTransientSeries(1.0, beta);
+    const TransientSeriesValues k = EvaluateTransientSeries(1.0, beta);
     const std::array<double, 3> got = {k.F, k.F_beta, k.F_betabeta};
     for (int c = 0; c < 3; ++c) {
       const double err = std::abs(got[c] - exact[c]) / std::max(1.0, std::abs(exact[c]));
@@ -155,7 +155,7 @@ TEST(TransientSeriesTest, SatisfiesFreeSurfaceIdentityOnDenseGrid) {
     const double mu = 0.01 * i;
     for (int j = 0; j <= 120; ++j) {
       const double beta = kSeriesBetaMax * j / 120.0;
-      const TransientKernel k = EvaluateTransientSeries(mu, beta);
+      const TransientSeriesValues k = EvaluateTransientSeries(mu, beta);
       const double lhs = (1.0 - mu * mu) * k.F_mu;
       const double r1 = k.F_betabeta, r2 = 1.5 * mu * k.F, r3 = 0.5 * beta * mu * k.F_beta;
       const double scale = std::max({1.0, std::abs(lhs), std::abs(r1), std::abs(r2), std::abs(r3)});
@@ -171,7 +171,7 @@ TEST(TransientSeriesTest, SatisfiesFreeSurfaceIdentityOnDenseGrid) {
 TEST(TransientSeriesTest, ExactAtZeroTime) {
   // beta = 0: F = F_betabeta = F_mu = 0 and F_beta = 2 mu, exactly.
   for (double mu : {0.0, 0.3, 1.0}) {
-    const TransientKernel k = EvaluateTransientSeries(mu, 0.0);
+    const TransientSeriesValues k = EvaluateTransientSeries(mu, 0.0);
     EXPECT_EQ(k.F, 0.0);
     EXPECT_EQ(k.F_beta, 2.0 * mu);
     EXPECT_EQ(k.F_betabeta, 0.0);
