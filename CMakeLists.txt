@@ -36,6 +36,11 @@ option(SEAWAY_BUILD_BENCHMARKS "Build the Google Benchmark programs in bench/" $
 add_compile_options(-Wall -Wextra -Wpedantic)
 if(SEAWAY_NATIVE)
   add_compile_options(-march=native)
+  # GCC 12 reports false -Wmaybe-uninitialized warnings inside Eigen's AVX-512 kernels
+  # (GCC bug 105593); they bury real warnings, so that one check is off in native builds.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+    add_compile_options(-Wno-maybe-uninitialized)
+  endif()
 endif()
 if(SEAWAY_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
