@@ -150,8 +150,7 @@ AlgebraicPart AlgebraicSeries(double mu, double beta) {
   AlgebraicPart out;
   const double inv_beta = 1.0 / beta;
   const double inv_beta2 = inv_beta * inv_beta;
-  const int terms =
-      kAlgebraicTermCounts[std::min(kTermCountBetas - 1, static_cast<int>(beta))];
+  const int terms = kAlgebraicTermCounts[std::min(kTermCountBetas - 1, static_cast<int>(beta))];
   double a = -8.0 * inv_beta2 * inv_beta;  // -4 (2n+2)!/n! beta^-(2n+3), n = 0
   double p_prev = 0.0, p = 1.0;            // P_(n-1), P_n
   double dp_prev = 0.0, dp = 0.0;          // P'_(n-1), P'_n
@@ -215,13 +214,6 @@ TransientKernel EvaluateTransientAsymptotic(double mu, double s, double beta, in
     k.F_Z_beta -= wave.d3;
   }
   return k;
-}
-
-double EvaluateTransientAsymptoticF(double mu, double s, double beta, int wave_orders) {
-  wave_orders = std::clamp(wave_orders, 1, kMaxWaveOrders);
-  double f = AlgebraicSeries(mu, beta).f.d0;
-  if (KeepWave(mu, s, beta)) f += WavePart(mu, s, beta, wave_orders).d0;
-  return f;
 }
 
 }  // namespace seaway::green

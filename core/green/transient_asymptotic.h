@@ -40,7 +40,4 @@ inline constexpr double kWaveDropExponent = 45.0;
 // beta > 0 (meaningful for beta >~ 10).
 TransientKernel EvaluateTransientAsymptotic(double mu, double s, double beta, int wave_orders);
 
-// F alone (for building tables), same expansion.
-double EvaluateTransientAsymptoticF(double mu, double s, double beta, int wave_orders);
-
 }  // namespace seaway::green

@@ -17,11 +17,11 @@ constexpr double kPi = 3.14159265358979323846;
 // Chebyshev point of the first kind number k of kN, on [-1, 1] (descending in k).
 double ChebyshevNode(int k) { return std::cos(kPi * (k + 0.5) / kN); }
 
-// T_m, T'_m, T''_m, T'''_m at x in [-1, 1], m < kN, by the three-term recurrences
+// T_m, T'_m, T''_m at x in [-1, 1], m < kN, by the three-term recurrences
 // T_(m+1) = 2x T_m - T_(m-1) differentiated r times: T^(r)_(m+1) = 2r T^(r-1)_m + 2x T^(r)_m -
 // T^(r)_(m-1).
 struct ChebyshevBasis {
-  double t[kN], d1[kN], d2[kN], d3[kN];
+  double t[kN], d1[kN], d2[kN];
 };
 
 inline void FillBasis(double x, int derivatives, ChebyshevBasis& b) {
@@ -30,13 +30,11 @@ inline void FillBasis(double x, int derivatives, ChebyshevBasis& b) {
   b.d1[0] = 0.0;
   b.d1[1] = 1.0;
   b.d2[0] = b.d2[1] = 0.0;
-  b.d3[0] = b.d3[1] = 0.0;
   const double two_x = 2.0 * x;
   for (int m = 1; m + 1 < kN; ++m) {
     b.t[m + 1] = two_x * b.t[m] - b.t[m - 1];
     b.d1[m + 1] = 2.0 * b.t[m] + two_x * b.d1[m] - b.d1[m - 1];
     if (derivatives >= 2) b.d2[m + 1] = 4.0 * b.d1[m] + two_x * b.d2[m] - b.d2[m - 1];
-    if (derivatives >= 3) b.d3[m + 1] = 6.0 * b.d2[m] + two_x * b.d3[m] - b.d3[m - 1];
   }
 }
 
@@ -63,10 +61,9 @@ TransientTable::TransientTable() {
   }
   std::sort(beta_nodes.begin(), beta_nodes.end(),
             [](const BetaNode& a, const BetaNode& b) { return a.beta < b.beta; });
-  const auto first_ode =
-      std::find_if(beta_nodes.begin(), beta_nodes.end(),
-                   [](const BetaNode& n) { return n.beta > kOdeStartBeta; }) -
-      beta_nodes.begin();
+  const auto first_ode = std::find_if(beta_nodes.begin(), beta_nodes.end(),
+                                      [](const BetaNode& n) { return n.beta > kOdeStartBeta; }) -
+                         beta_nodes.begin();
   std::vector<double> ode_betas;
   for (std::size_t i = first_ode; i < beta_nodes.size(); ++i) {
     ode_betas.push_back(beta_nodes[i].beta);
