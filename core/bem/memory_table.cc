@@ -60,12 +60,16 @@ absl::Status MemoryTableOptions::Validate() const {
   return absl::OkStatus();
 }
 
-const float* MemoryTables::Block(int lag, MemoryKernel kind, int image) const {
+std::size_t MemoryTableLayout::BlockOffset(int lag, MemoryKernel kind, int image) const {
   const int k = static_cast<int>(kind);
-  if (lag < 1 || lag > lags_ || k < 0 || k >= kinds_ || image < 0 || image >= images_) {
+  if (lag < 1 || lag > lags || k < 0 || k >= kinds || image < 0 || image >= images) {
     std::abort();  // broken precondition (a bug in the caller), never user input
   }
-  return data_.data() + BlockOffset(lag, k, image);
+  return UncheckedOffset(lag, k, image);
+}
+
+const float* MemoryTables::Block(int lag, MemoryKernel kind, int image) const {
+  return data_.data() + layout_.BlockOffset(lag, kind, image);
 }
 
 absl::StatusOr<MemoryTables> BuildMemoryTables(const mesh::PanelMesh& wetted,
@@ -125,12 +129,8 @@ absl::StatusOr<MemoryTables> BuildMemoryTables(const mesh::PanelMesh& wetted,
   }
 
   MemoryTables tables;
-  tables.n_ = n;
-  tables.lags_ = lags;
-  tables.images_ = images;
-  tables.kinds_ = kinds;
-  tables.dt_ = options.time_step_s;
-  tables.speed_ = options.speed_m_s;
+  tables.layout_ =
+      MemoryTableLayout{n, lags, images, kinds, options.time_step_s, options.speed_m_s};
   tables.data_.assign(static_cast<std::size_t>(total_values), 0.0f);
 
   int threads = options.threads;
@@ -173,10 +173,12 @@ absl::StatusOr<MemoryTables> BuildMemoryTables(const mesh::PanelMesh& wetted,
           const Eigen::Vector2d offset(u * t, 0.0);
           for (int s = 0; s < images; ++s) {
             const std::size_t row = static_cast<std::size_t>(i) * n;
-            float* out_n = data + tables.BlockOffset(m, 0, s) + row;
-            float* out_p = data + tables.BlockOffset(m, 1, s) + row;
-            float* out_nt = kinds == 4 ? data + tables.BlockOffset(m, 2, s) + row : nullptr;
-            float* out_pt = kinds == 4 ? data + tables.BlockOffset(m, 3, s) + row : nullptr;
+            float* out_n = data + tables.layout_.UncheckedOffset(m, 0, s) + row;
+            float* out_p = data + tables.layout_.UncheckedOffset(m, 1, s) + row;
+            float* out_nt =
+                kinds == 4 ? data + tables.layout_.UncheckedOffset(m, 2, s) + row : nullptr;
+            float* out_pt =
+                kinds == 4 ? data + tables.layout_.UncheckedOffset(m, 3, s) + row : nullptr;
             float max_n = 0.0f, max_p = 0.0f, max_nt = 0.0f, max_pt = 0.0f;
             for (int j = 0; j < n; ++j) {
               const green::TransientPanelResult r = green::IntegrateTransientPanel(

@@ -108,17 +108,41 @@ struct MemoryTableSummary {
   std::string warning;
 };
 
+// Dimensions of a set of memory tables and their lag-major layout, shared by MemoryTables and
+// the memory-mapped file (memory_table_file.h): block (lag m in 1..K, kind k, image s) is N x N
+// row-major floats starting at float offset (((m - 1) kinds + k) images + s) N^2.
+struct MemoryTableLayout {
+  int panels = 0;            // N, stored panels (rows and columns)
+  int lags = 0;              // K
+  int images = 1;            // 1 (full mesh) or 2 (about_y0: direct, image)
+  int kinds = 2;             // 2 (N, P) or 4 (with the _t kinds)
+  double time_step_s = 0.0;  // dt, s; lag m is t = m dt
+  double speed_m_s = 0.0;    // U, m/s
+
+  std::size_t BlockFloats() const {
+    return static_cast<std::size_t>(panels) * static_cast<std::size_t>(panels);
+  }
+  // Offset in floats of a block, without checks (kind as its integer value).
+  std::size_t UncheckedOffset(int lag, int kind, int image) const {
+    return ((static_cast<std::size_t>(lag - 1) * kinds + kind) * images + image) * BlockFloats();
+  }
+  // The same, aborting on an out-of-range lag or image or a kind not stored (a bug in the
+  // caller, never user input).
+  std::size_t BlockOffset(int lag, MemoryKernel kind, int image) const;
+};
+
 class MemoryTables {
  public:
   MemoryTables() = default;
 
-  int panel_count() const { return n_; }      // N, stored panels (rows and columns)
-  int lags() const { return lags_; }          // K
-  int images() const { return images_; }      // 1 (full mesh) or 2 (about_y0: direct, image)
-  int kinds() const { return kinds_; }        // 2 (N, P) or 4 (with the _t kinds)
-  double time_step_s() const { return dt_; }  // dt, s; lag m is t = m dt
-  double speed_m_s() const { return speed_; }
-  bool has_kind(MemoryKernel kind) const { return static_cast<int>(kind) < kinds_; }
+  const MemoryTableLayout& layout() const { return layout_; }
+  int panel_count() const { return layout_.panels; }
+  int lags() const { return layout_.lags; }
+  int images() const { return layout_.images; }
+  int kinds() const { return layout_.kinds; }
+  double time_step_s() const { return layout_.time_step_s; }
+  double speed_m_s() const { return layout_.speed_m_s; }
+  bool has_kind(MemoryKernel kind) const { return static_cast<int>(kind) < layout_.kinds; }
 
   // Row-major N x N block of lag m in 1..K, kind, image 0 (direct) or 1 (y-image): pointer to
   // N * N floats; entry (i, j) at [i * N + j]. Preconditions (checked with an assertion): the
@@ -126,7 +150,8 @@ class MemoryTables {
   const float* Block(int lag, MemoryKernel kind, int image = 0) const;
   // One entry, as float.
   float At(int lag, MemoryKernel kind, int image, int field_panel, int source_panel) const {
-    return Block(lag, kind, image)[static_cast<std::size_t>(field_panel) * n_ + source_panel];
+    return Block(lag, kind,
+                 image)[static_cast<std::size_t>(field_panel) * layout_.panels + source_panel];
   }
   // All data, lag-major (header comment).
   const std::vector<float>& data() const { return data_; }
@@ -136,16 +161,7 @@ class MemoryTables {
   friend absl::StatusOr<MemoryTables> BuildMemoryTables(const mesh::PanelMesh& wetted,
                                                         const MemoryTableOptions& options,
                                                         const MemoryProgressCallback& progress);
-  std::size_t BlockOffset(int lag, int kind, int image) const {
-    return ((static_cast<std::size_t>(lag - 1) * kinds_ + kind) * images_ + image) *
-           static_cast<std::size_t>(n_) * n_;
-  }
-  int n_ = 0;
-  int lags_ = 0;
-  int images_ = 1;
-  int kinds_ = 2;
-  double dt_ = 0.0;
-  double speed_ = 0.0;
+  MemoryTableLayout layout_;
   std::vector<float> data_;
   MemoryTableSummary summary_;
 };

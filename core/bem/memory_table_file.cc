@@ -317,12 +317,7 @@ MappedMemoryTables& MappedMemoryTables::operator=(MappedMemoryTables&& other) no
   map_bytes_ = std::exchange(other.map_bytes_, 0);
   values_ = std::exchange(other.values_, nullptr);
   value_count_ = std::exchange(other.value_count_, 0);
-  n_ = std::exchange(other.n_, 0);
-  lags_ = std::exchange(other.lags_, 0);
-  images_ = std::exchange(other.images_, 1);
-  kinds_ = std::exchange(other.kinds_, 2);
-  dt_ = other.dt_;
-  speed_ = other.speed_;
+  layout_ = std::exchange(other.layout_, MemoryTableLayout{});
   gravity_ = other.gravity_;
   tolerance_ = other.tolerance_;
   hull_ = other.hull_;
@@ -336,17 +331,11 @@ void MappedMemoryTables::Reset() {
   map_bytes_ = 0;
   values_ = nullptr;
   value_count_ = 0;
-  n_ = 0;
-  lags_ = 0;
+  layout_ = MemoryTableLayout{};
 }
 
 const float* MappedMemoryTables::Block(int lag, MemoryKernel kind, int image) const {
-  const int k = static_cast<int>(kind);
-  if (lag < 1 || lag > lags_ || k < 0 || k >= kinds_ || image < 0 || image >= images_) {
-    std::abort();  // broken precondition (a bug in the caller), never user input
-  }
-  const std::size_t nn = static_cast<std::size_t>(n_) * static_cast<std::size_t>(n_);
-  return values_ + ((static_cast<std::size_t>(lag - 1) * kinds_ + k) * images_ + image) * nn;
+  return values_ + layout_.BlockOffset(lag, kind, image);
 }
 
 absl::StatusOr<MappedMemoryTables> MapMemoryTables(const std::string& path,
@@ -453,23 +442,23 @@ absl::StatusOr<MappedMemoryTables> MapMemoryTables(const std::string& path,
 
   out.version_ = version;
   std::memcpy(out.hull_.data(), h + kOffHull, 32);
-  out.speed_ = Get<double>(h, kOffSpeed);
-  out.dt_ = Get<double>(h, kOffDt);
+  out.layout_.speed_m_s = Get<double>(h, kOffSpeed);
+  out.layout_.time_step_s = Get<double>(h, kOffDt);
   out.gravity_ = Get<double>(h, kOffGravity);
   out.tolerance_ = Get<double>(h, kOffTolerance);
-  out.lags_ = static_cast<int>(lags);
-  out.n_ = static_cast<int>(n);
-  out.images_ = static_cast<int>(images);
-  out.kinds_ = static_cast<int>(kinds);
+  out.layout_.lags = static_cast<int>(lags);
+  out.layout_.panels = static_cast<int>(n);
+  out.layout_.images = static_cast<int>(images);
+  out.layout_.kinds = static_cast<int>(kinds);
 
   // The cheap checks of the caller's expectation before reading the whole payload.
   for (absl::Status s : {
            CheckExpected(path, "hull hash (SHA-256)", expected.hull_sha256, out.hull_),
-           CheckExpected(path, "speed U (m/s)", expected.speed_m_s, out.speed_),
-           CheckExpected(path, "time step dt (s)", expected.time_step_s, out.dt_),
-           CheckExpected(path, "lags K", expected.lags, out.lags_),
+           CheckExpected(path, "speed U (m/s)", expected.speed_m_s, out.layout_.speed_m_s),
+           CheckExpected(path, "time step dt (s)", expected.time_step_s, out.layout_.time_step_s),
+           CheckExpected(path, "lags K", expected.lags, out.layout_.lags),
            CheckExpected(path, "gravity g (m/s^2)", expected.gravity_m_s2, out.gravity_),
-           CheckExpected(path, "panel count N", expected.panel_count, out.n_),
+           CheckExpected(path, "panel count N", expected.panel_count, out.layout_.panels),
        }) {
     if (!s.ok()) return s;
   }

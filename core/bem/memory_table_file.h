@@ -108,22 +108,24 @@ class MappedMemoryTables {
   MappedMemoryTables(const MappedMemoryTables&) = delete;
   MappedMemoryTables& operator=(const MappedMemoryTables&) = delete;
 
-  int panel_count() const { return n_; }
-  int lags() const { return lags_; }
-  int images() const { return images_; }
-  int kinds() const { return kinds_; }
-  double time_step_s() const { return dt_; }
-  double speed_m_s() const { return speed_; }
+  const MemoryTableLayout& layout() const { return layout_; }
+  int panel_count() const { return layout_.panels; }
+  int lags() const { return layout_.lags; }
+  int images() const { return layout_.images; }
+  int kinds() const { return layout_.kinds; }
+  double time_step_s() const { return layout_.time_step_s; }
+  double speed_m_s() const { return layout_.speed_m_s; }
   double gravity_m_s2() const { return gravity_; }
   double panel_tolerance() const { return tolerance_; }
   const HullHash& hull_sha256() const { return hull_; }
   std::uint32_t format_version() const { return version_; }
-  bool has_kind(MemoryKernel kind) const { return static_cast<int>(kind) < kinds_; }
+  bool has_kind(MemoryKernel kind) const { return static_cast<int>(kind) < layout_.kinds; }
 
   // As MemoryTables::Block (aborts on out-of-range indices or a kind not stored).
   const float* Block(int lag, MemoryKernel kind, int image = 0) const;
   float At(int lag, MemoryKernel kind, int image, int field_panel, int source_panel) const {
-    return Block(lag, kind, image)[static_cast<std::size_t>(field_panel) * n_ + source_panel];
+    return Block(lag, kind,
+                 image)[static_cast<std::size_t>(field_panel) * layout_.panels + source_panel];
   }
   // All values, lag-major as MemoryTables::data(); size() floats.
   const float* data() const { return values_; }
@@ -137,12 +139,7 @@ class MappedMemoryTables {
   std::size_t map_bytes_ = 0;
   const float* values_ = nullptr;
   std::size_t value_count_ = 0;
-  int n_ = 0;
-  int lags_ = 0;
-  int images_ = 1;
-  int kinds_ = 2;
-  double dt_ = 0.0;
-  double speed_ = 0.0;
+  MemoryTableLayout layout_;
   double gravity_ = 0.0;
   double tolerance_ = 0.0;
   HullHash hull_{};
