@@ -8,9 +8,8 @@
 // integrals), the impulse responses, the m-terms and the Ogilvie-Tuck force form together: a
 // wrong offset sign, a missing m-term row or the direct force form break it (measured: the
 // direct form gives A35 = -1.55e4 against A53 = +7.97e3 at omega' = 1).
-// (For the surface-piercing Wigley III the waterline leaves line-integral terms in the
-// relations; measured there at Fn 0.2 the asymmetry is 11 to 59% of the larger term for A,
-// worse for B near its zero crossings: docs/theory.md, "Forces at forward speed".)
+// (For a surface-piercing hull the relations carry a waterline line integral, docs/theory.md
+// section 5.5; wigley_timman_newman_test.cc checks the Wigley III against that form.)
 //
 // Body: a prolate spheroid, semi-axes 4 x 1 x 1 m (L = 8 m), centre 2 m below the calm surface,
 // from `hemisphere:radius=1,panels=200` (200 stored panels), dt 0.05 s, K = 100, Fn 0.3 on L.
