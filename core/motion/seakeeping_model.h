@@ -1,0 +1,79 @@
+#pragma once
+// Everything a seakeeping run needs that does not depend on the sea: the influence tables of the
+// hull at its speed (bem/influence_tables.h), the radiation impulse responses computed from
+// them, the rigid-body mass matrix, the hydrostatic restoring of the mean hull, the full hull
+// surface (above the waterline too) for the nonlinear hydrostatic and Froude-Krylov pressure,
+// and the strips of the viscous cross-flow damping. Built once per (hull, speed, tables) and
+// shared read-only by any number of runs.
+//
+// Frame and modes: those of the tables (seakeeping_run.h). The mass properties are the hull's
+// (radii of gyration about G); rotations without a radius of gyration cannot be free.
+
+#include <memory>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "absl/status/statusor.h"
+#include "core/bem/hydrodynamic_coefficients.h"
+#include "core/bem/influence_tables.h"
+#include "core/bem/radiation_impulse.h"
+#include "core/mesh/hydrostatics.h"
+#include "core/mesh/panel_mesh.h"
+
+namespace seaway::motion {
+
+struct SeakeepingModelOptions {
+  // Raised-cosine taper of the radiation record over its last fraction (bem::kDefaultTaperFraction,
+  // the same as the frequency-domain coefficients, so a linear run reproduces their RAOs).
+  double taper_fraction = bem::kDefaultTaperFraction;
+  int cross_flow_strips = 20;  // strips of the viscous cross-flow damping over the length, [1, 1000]
+};
+
+// One strip of the viscous cross-flow damping: the wetted mean hull between two x stations,
+// at its centroid x_m (m), with the horizontal projection S of its wetted surface (m^2, both
+// sides; the area the section's vertical cross flow sees).
+struct CrossFlowStrip {
+  double x_m = 0.0;
+  double area_m2 = 0.0;
+};
+
+class SeakeepingModel {
+ public:
+  // tables: of the wetted mean hull at speed U (kept by reference: must outlive the model).
+  // hull_surface: the whole hull (y-symmetric half allowed), up to the deck or at least well
+  // above the waterline, in the same frame. hydrostatics: of the wetted mesh with the hull's
+  // mass properties (mesh/hydrostatics.h). InvalidArgument for a mismatch (frame, density,
+  // gravity) or bad options; the radiation march's errors otherwise.
+  static absl::StatusOr<std::shared_ptr<const SeakeepingModel>> Create(
+      const bem::InfluenceTables& tables, const mesh::PanelMesh& hull_surface,
+      const mesh::Hydrostatics& hydrostatics, const SeakeepingModelOptions& options = {});
+
+  const bem::InfluenceTables& tables() const { return *tables_; }
+  double speed_m_s() const { return tables_->options().speed_m_s; }
+  double time_step_s() const { return tables_->options().time_step_s; }
+  double gravity_m_s2() const { return tables_->options().gravity_m_s2; }
+  double density_kg_m3() const { return tables_->options().water_density_kg_m3; }
+  const mesh::Hydrostatics& hydrostatics() const { return hydrostatics_; }
+  const mesh::PanelMesh& hull_surface() const { return hull_surface_; }
+  const bem::RadiationImpulseResponse& radiation() const { return radiation_; }
+  // f_kj(t_n) times the taper, (steps + 1) x 36 (column 6 k + j), as used by the runs.
+  const Eigen::MatrixXd& tapered_response() const { return tapered_f_; }
+  const bem::Matrix6d& mass_matrix() const { return mass_; }        // about the mesh origin
+  const bem::Matrix6d& restoring() const { return hydrostatics_.restoring; }
+  const std::vector<CrossFlowStrip>& strips() const { return strips_; }
+  const SeakeepingModelOptions& options() const { return options_; }
+
+ private:
+  SeakeepingModel() = default;
+  const bem::InfluenceTables* tables_ = nullptr;
+  mesh::PanelMesh hull_surface_;
+  mesh::Hydrostatics hydrostatics_;
+  bem::RadiationImpulseResponse radiation_;
+  Eigen::MatrixXd tapered_f_;
+  bem::Matrix6d mass_ = bem::Matrix6d::Zero();
+  std::vector<CrossFlowStrip> strips_;
+  SeakeepingModelOptions options_;
+};
+
+}  // namespace seaway::motion

@@ -1,0 +1,353 @@
+#include "core/motion/seakeeping_run.h"
+
+#include <chrono>
+#include <cmath>
+#include <memory>
+#include <optional>
+
+#include <Eigen/Geometry>
+#include <Eigen/LU>
+
+#include "absl/strings/str_format.h"
+#include "core/motion/hull_pressure.h"
+#include "core/motion/radiation_memory.h"
+#include "core/motion/wave_excitation_series.h"
+#include "core/waves/wave_field.h"
+
+namespace seaway::motion {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr const char* kModeNames[6] = {"surge", "sway", "heave", "roll", "pitch", "yaw"};
+
+bool ValidName(const std::string& s) {
+  if (s.empty() || s.size() > 32) return false;
+  for (char c : s) {
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_')) return false;
+  }
+  return true;
+}
+
+Vector6d SpeedTerm(const Vector6d& y) {  // e(y) = (0, -y_6, y_5, 0, 0, 0)
+  Vector6d e = Vector6d::Zero();
+  e(1) = -y(5);
+  e(2) = y(4);
+  return e;
+}
+
+double Ramp(double t, double ramp) {
+  if (ramp <= 0.0 || t >= ramp) return 1.0;
+  return 0.5 * (1.0 - std::cos(kPi * t / ramp));
+}
+
+// Everything the right-hand side needs, fixed for the run.
+struct Dynamics {
+  const SeakeepingModel* model = nullptr;
+  const RunSettings* settings = nullptr;
+  double u = 0.0, rho = 0.0, g = 0.0;
+  bem::Matrix6d a_inf;
+  std::array<bool, 6> free{};
+  std::vector<int> free_index;
+  Eigen::PartialPivLU<Eigen::MatrixXd> lhs;  // (M + A_inf)_ff
+  std::optional<waves::WaveField> wave;
+  std::optional<WaveExcitationSeries> excitation;
+  std::unique_ptr<HullPressureIntegrator> pressure;  // nonlinear model only
+  Vector6d static_residual = Vector6d::Zero();
+  Eigen::Vector3d cog = Eigen::Vector3d::Zero();
+  double mass = 0.0;
+
+  // Total external force (everything but -A_inf x'' on the left) at state (x, x') and time t,
+  // with the memory sums ca, cv at that time.
+  Vector6d Force(const Vector6d& x, const Vector6d& xd, double t, const Vector6d& ca,
+                 const Vector6d& cv) const {
+    const double ramp = Ramp(t, settings->ramp_s);
+    const Vector6d v = xd + u * SpeedTerm(x);
+    Vector6d f = -a_inf * (u * SpeedTerm(xd)) - ca;
+    const Vector6d h = -a_inf * v - cv;
+    f(4) -= u * h(2);
+    f(5) += u * h(1);
+    if (excitation) f += excitation->Force(t, ramp);
+    if (pressure) {
+      f += pressure->Force(x, wave ? &*wave : nullptr, ramp, t);
+      f += Weight(x);
+      f -= static_residual;
+    } else {
+      f -= model->restoring() * x;
+    }
+    if (settings->cross_flow_cd > 0.0) f += CrossFlow(x, xd, t, ramp);
+    return f;
+  }
+
+  Vector6d Weight(const Vector6d& x) const {
+    const double c4 = std::cos(x(3)), s4 = std::sin(x(3)), c5 = std::cos(x(4)), s5 = std::sin(x(4));
+    const double c6 = std::cos(x(5)), s6 = std::sin(x(5));
+    Eigen::Matrix3d rx, ry, rz;
+    rx << 1, 0, 0, 0, c4, -s4, 0, s4, c4;
+    ry << c5, 0, s5, 0, 1, 0, -s5, 0, c5;
+    rz << c6, -s6, 0, s6, c6, 0, 0, 0, 1;
+    const Eigen::Vector3d rg = rz * ry * rx * cog;
+    const Eigen::Vector3d w(0.0, 0.0, -mass * g);
+    Vector6d f;
+    f.head<3>() = w;
+    f.tail<3>() = rg.cross(w);
+    return f;
+  }
+
+  // Vertical cross flow per strip: V_r = x_3' + y 0 - x_s x_5' - w_wave(x_s, 0, z = 0).
+  Vector6d CrossFlow(const Vector6d& /*x*/, const Vector6d& xd, double t, double ramp) const {
+    Vector6d f = Vector6d::Zero();
+    for (const CrossFlowStrip& s : model->strips()) {
+      double w_wave = 0.0;
+      if (wave) w_wave = ramp * wave->Kinematics(Eigen::Vector3d(s.x_m, 0.0, 0.0), t).velocity_m_s.z();
+      const double vr = xd(2) - s.x_m * xd(4) - w_wave;
+      const double fz = -0.5 * rho * settings->cross_flow_cd * s.area_m2 * std::abs(vr) * vr;
+      f(2) += fz;
+      f(4) -= s.x_m * fz;
+    }
+    return f;
+  }
+
+  // x'' over the free modes (others 0).
+  Vector6d Acceleration(const Vector6d& x, const Vector6d& xd, double t, const Vector6d& ca,
+                        const Vector6d& cv) const {
+    const Vector6d f = Force(x, xd, t, ca, cv);
+    Eigen::VectorXd rhs(static_cast<Eigen::Index>(free_index.size()));
+    for (std::size_t i = 0; i < free_index.size(); ++i) rhs(static_cast<Eigen::Index>(i)) = f(free_index[i]);
+    const Eigen::VectorXd a = lhs.solve(rhs);
+    Vector6d out = Vector6d::Zero();
+    for (std::size_t i = 0; i < free_index.size(); ++i) out(free_index[i]) = a(static_cast<Eigen::Index>(i));
+    return out;
+  }
+};
+
+}  // namespace
+
+absl::Status RunSettings::Validate() const {
+  if (!(duration_s > 0.0 && duration_s <= 86400.0)) {
+    return absl::InvalidArgumentError(absl::StrFormat("duration_s = %g is outside (0, 86400] s", duration_s));
+  }
+  bool any = false;
+  for (bool b : free_modes) any |= b;
+  if (!any) return absl::InvalidArgumentError("free_modes: at least one mode must be free");
+  if (points.size() > 32) {
+    return absl::InvalidArgumentError(absl::StrFormat("points: %d given, at most 32", points.size()));
+  }
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    if (!ValidName(points[i].name)) {
+      return absl::InvalidArgumentError(absl::StrFormat(
+          "points[%d].name = '%s': 1-32 characters of [A-Za-z0-9_]", i, points[i].name));
+    }
+    if (!points[i].position_m.allFinite()) {
+      return absl::InvalidArgumentError(absl::StrFormat("points[%d] '%s': position is not finite", i,
+                                                        points[i].name));
+    }
+    for (std::size_t j = 0; j < i; ++j) {
+      if (points[j].name == points[i].name) {
+        return absl::InvalidArgumentError(absl::StrFormat("points: name '%s' given twice", points[i].name));
+      }
+    }
+  }
+  if (!(ramp_s >= 0.0 && ramp_s <= duration_s)) {
+    return absl::InvalidArgumentError(absl::StrFormat("ramp_s = %g is outside [0, duration_s = %g]", ramp_s, duration_s));
+  }
+  if (!(transient_s >= 0.0 && transient_s < duration_s)) {
+    return absl::InvalidArgumentError(absl::StrFormat("transient_s = %g is outside [0, duration_s = %g)", transient_s, duration_s));
+  }
+  if (!(cross_flow_cd >= 0.0 && cross_flow_cd <= 2.0)) {
+    return absl::InvalidArgumentError(absl::StrFormat("cross_flow_cd = %g is outside [0, 2]", cross_flow_cd));
+  }
+  if (batch_steps < 1 || batch_steps > 100000) {
+    return absl::InvalidArgumentError(absl::StrFormat("batch_steps = %d is outside [1, 100000]", batch_steps));
+  }
+  return absl::OkStatus();
+}
+
+absl::StatusOr<std::vector<ChannelInfo>> RunChannels(const SeakeepingModel& model,
+                                                     const RunSettings& settings) {
+  if (absl::Status s = settings.Validate(); !s.ok()) return s;
+  const Eigen::Vector3d& r = model.hydrostatics().mass.radii_of_gyration_m;
+  for (int j = 3; j < 6; ++j) {
+    if (settings.free_modes[static_cast<std::size_t>(j)] && !(r(j - 3) > 0.0)) {
+      return absl::InvalidArgumentError(absl::StrFormat(
+          "free_modes: %s is free but the hull has no radius of gyration about %c", kModeNames[j],
+          "xyz"[j - 3]));
+    }
+  }
+  std::vector<ChannelInfo> c;
+  c.push_back({"wave", "m"});
+  for (int j = 0; j < 6; ++j) {
+    if (!settings.free_modes[static_cast<std::size_t>(j)]) continue;
+    const bool rot = j >= 3;
+    c.push_back({kModeNames[j], rot ? "rad" : "m"});
+    c.push_back({std::string(kModeNames[j]) + "_velocity", rot ? "rad/s" : "m/s"});
+    c.push_back({std::string(kModeNames[j]) + "_acceleration", rot ? "rad/s^2" : "m/s^2"});
+  }
+  c.push_back({"heave_cog", "m"});
+  c.push_back({"accel_z_cog", "m/s^2"});
+  for (const OutputPoint& p : settings.points) {
+    c.push_back({"z_" + p.name, "m"});
+    c.push_back({"accel_z_" + p.name, "m/s^2"});
+    c.push_back({"rel_wave_" + p.name, "m"});
+  }
+  for (int j = 0; j < 6; ++j) {
+    if (settings.free_modes[static_cast<std::size_t>(j)]) {
+      c.push_back({std::string("force_") + kModeNames[j], j >= 3 ? "N m" : "N"});
+    }
+  }
+  return c;
+}
+
+absl::StatusOr<RunResult> RunSeakeeping(const SeakeepingModel& model,
+                                        const std::vector<waves::WaveComponent>& components,
+                                        const RunSettings& settings, const BatchSink& sink) {
+  absl::StatusOr<std::vector<ChannelInfo>> channels = RunChannels(model, settings);
+  if (!channels.ok()) return channels.status();
+  const auto start = std::chrono::steady_clock::now();
+  const double dt = model.time_step_s();
+  const int steps = static_cast<int>(std::lround(settings.duration_s / dt));
+  if (steps < 2) {
+    return absl::InvalidArgumentError(absl::StrFormat(
+        "duration_s = %g gives %d steps of dt = %g s; at least 2", settings.duration_s, steps, dt));
+  }
+  Dynamics d;
+  d.model = &model;
+  d.settings = &settings;
+  d.u = model.speed_m_s();
+  d.rho = model.density_kg_m3();
+  d.g = model.gravity_m_s2();
+  d.a_inf = model.radiation().added_mass_inf;
+  d.free = settings.free_modes;
+  d.mass = model.hydrostatics().mass.mass_kg;
+  d.cog = model.hydrostatics().mass.centre_of_gravity_m;
+  for (int j = 0; j < 6; ++j) {
+    if (d.free[static_cast<std::size_t>(j)]) d.free_index.push_back(j);
+  }
+  const Eigen::Index nf = static_cast<Eigen::Index>(d.free_index.size());
+  Eigen::MatrixXd lhs(nf, nf);
+  const bem::Matrix6d ma = model.mass_matrix() + d.a_inf;
+  for (Eigen::Index i = 0; i < nf; ++i) {
+    for (Eigen::Index j = 0; j < nf; ++j) lhs(i, j) = ma(d.free_index[i], d.free_index[j]);
+  }
+  d.lhs.compute(lhs);
+  const bool nonlinear = settings.froude_krylov == FroudeKrylovModel::kNonlinear;
+  if (!components.empty()) {
+    waves::WaveFieldOptions wo;
+    wo.gravity_m_s2 = d.g;
+    wo.density_kg_m3 = d.rho;
+    wo.speed_m_s = d.u;
+    absl::StatusOr<waves::WaveField> wf = waves::WaveField::Create(components, wo);
+    if (!wf.ok()) return wf.status();
+    d.wave = *std::move(wf);
+    absl::StatusOr<WaveExcitationSeries> ex =
+        WaveExcitationSeries::Create(model.tables(), components, /*include_froude_krylov=*/!nonlinear);
+    if (!ex.ok()) return ex.status();
+    d.excitation = *std::move(ex);
+  }
+  RunResult out;
+  if (nonlinear) {
+    d.pressure = std::make_unique<HullPressureIntegrator>(model.hull_surface(), d.rho, d.g);
+    d.static_residual = d.pressure->Force(Vector6d::Zero(), nullptr, 0.0, 0.0) + d.Weight(Vector6d::Zero());
+    out.static_residual = d.static_residual;
+  }
+
+  out.time_step_s = dt;
+  out.steps = steps;
+  out.channels = *channels;
+  const Eigen::Index nc = static_cast<Eigen::Index>(out.channels.size());
+  out.values.resize(steps + 1, nc);
+
+  RadiationMemory memory(model.tapered_response(), dt);
+  Vector6d x = Vector6d::Zero(), xd = Vector6d::Zero();
+  Vector6d ca, cv, ca_prev = Vector6d::Zero(), cv_prev = Vector6d::Zero();
+  memory.Convolve(&ca, &cv);  // t_0: nothing yet
+  const Eigen::Vector3d& g = d.cog;
+  int batch_start = 0;
+  for (int n = 0; n <= steps; ++n) {
+    const double t = n * dt;
+    const Vector6d xdd = d.Acceleration(x, xd, t, ca, cv);
+    if (!x.allFinite() || !xd.allFinite() || !xdd.allFinite()) {
+      for (int j = 0; j < 6; ++j) {
+        if (!std::isfinite(x(j)) || !std::isfinite(xd(j)) || !std::isfinite(xdd(j))) {
+          return absl::InternalError(absl::StrFormat(
+              "the integration diverged at step %d (t = %g s): %s is not finite", n, t, kModeNames[j]));
+        }
+      }
+    }
+    // Outputs of step n.
+    const double ramp = Ramp(t, settings.ramp_s);
+    Eigen::Index c = 0;
+    auto row = out.values.row(n);
+    row(c++) = d.wave ? ramp * d.wave->Elevation(0.0, 0.0, t) : 0.0;
+    for (int j : d.free_index) {
+      row(c++) = x(j);
+      row(c++) = xd(j);
+      row(c++) = xdd(j);
+    }
+    const auto vertical = [&](const Vector6d& y, const Eigen::Vector3d& p) {
+      return y(2) + p.y() * y(3) - p.x() * y(4);
+    };
+    row(c++) = vertical(x, g);
+    row(c++) = vertical(xdd, g);
+    for (const OutputPoint& p : settings.points) {
+      const double z = vertical(x, p.position_m);
+      row(c++) = z;
+      row(c++) = vertical(xdd, p.position_m);
+      const double zeta = d.wave ? ramp * d.wave->Elevation(p.position_m.x(), p.position_m.y(), t) : 0.0;
+      row(c++) = zeta - z;
+    }
+    const Vector6d mf = model.mass_matrix() * xdd;
+    for (int j : d.free_index) row(c++) = mf(j);
+
+    if (n + 1 - batch_start == settings.batch_steps || n == steps) {
+      RunBatch b;
+      b.first_step = batch_start;
+      b.values = out.values.middleRows(batch_start, n + 1 - batch_start);
+      b.fraction_done = static_cast<double>(n + 1) / (steps + 1);
+      if (sink && !sink(b)) return absl::CancelledError(absl::StrFormat("run cancelled at step %d of %d", n, steps));
+      batch_start = n + 1;
+    }
+    if (n == steps) break;
+
+    // Memory samples of step n, then the sums at t_{n+1}.
+    memory.Push(xd + d.u * SpeedTerm(x), xdd + d.u * SpeedTerm(xd));
+    Vector6d ca1, cv1;
+    memory.Convolve(&ca1, &cv1);
+    // Mid-step values: the parabola through t_{n-1}, t_n, t_{n+1} (linear on the first step).
+    const auto mid = [&](const Vector6d& prev, const Vector6d& now, const Vector6d& next) {
+      return n == 0 ? Vector6d(0.5 * (now + next)) : Vector6d((-prev + 6.0 * now + 3.0 * next) / 8.0);
+    };
+    const Vector6d ca_mid = mid(ca_prev, ca, ca1), cv_mid = mid(cv_prev, cv, cv1);
+    // RK4 on (x, x').
+    const Vector6d k1x = xd, k1v = xdd;
+    const Vector6d x2 = x + 0.5 * dt * k1x, v2 = xd + 0.5 * dt * k1v;
+    const Vector6d k2x = v2, k2v = d.Acceleration(x2, v2, t + 0.5 * dt, ca_mid, cv_mid);
+    const Vector6d x3 = x + 0.5 * dt * k2x, v3 = xd + 0.5 * dt * k2v;
+    const Vector6d k3x = v3, k3v = d.Acceleration(x3, v3, t + 0.5 * dt, ca_mid, cv_mid);
+    const Vector6d x4 = x + dt * k3x, v4 = xd + dt * k3v;
+    const Vector6d k4x = v4, k4v = d.Acceleration(x4, v4, t + dt, ca1, cv1);
+    x += dt / 6.0 * (k1x + 2.0 * k2x + 2.0 * k3x + k4x);
+    xd += dt / 6.0 * (k1v + 2.0 * k2v + 2.0 * k3v + k4v);
+    ca_prev = ca;
+    cv_prev = cv;
+    ca = ca1;
+    cv = cv1;
+  }
+  out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+
+  analysis::SeriesOptions so;
+  so.transient_s = settings.transient_s;
+  double wave_std = 0.0;
+  for (Eigen::Index c = 0; c < nc; ++c) {
+    const ChannelInfo& ch = out.channels[static_cast<std::size_t>(c)];
+    absl::StatusOr<analysis::ChannelStatistics> st =
+        analysis::ComputeChannelStatistics(ch.name, ch.unit, dt, out.values.col(c), so);
+    if (!st.ok()) return st.status();
+    if (c == 0) wave_std = st->std_dev;
+    out.statistics.push_back(*st);
+    out.std_ratio_to_wave.push_back(wave_std > 0.0 ? st->std_dev / wave_std
+                                                   : std::numeric_limits<double>::quiet_NaN());
+  }
+  return out;
+}
+
+}  // namespace seaway::motion

@@ -1,0 +1,119 @@
+#pragma once
+// A seakeeping run: the ship at mean speed U in a given sea, its rigid-body motions integrated
+// in time with the body-linear hydrodynamics of the influence tables (paper sections 2.5, 2.6;
+// formulation sections 6, 7), streamed in batches as it advances.
+//
+// Frame: the tables' (mesh frame = ship axes, x forward, y to port, z up, origin on the calm
+// waterplane, advancing at U in +x). Modes 0..5 = surge, sway, heave, roll, pitch, yaw of the
+// mesh origin (rotations right-handed: positive pitch puts the bow down). Time t = n dt,
+// n = 0 .. steps, dt = the tables' time step; the ship starts at rest in its mean position at
+// t = 0 and the incident wave is raised smoothly over ramp_s.
+//
+// Channels (RunChannels, in this order; SI units):
+//   "wave"                           m       incident elevation at the ship-frame origin
+//   for each FREE mode j: "<mode>", "<mode>_velocity", "<mode>_acceleration"
+//       (mode = surge, sway, heave, roll, pitch, yaw; m, m/s, m/s^2 or rad, rad/s, rad/s^2)
+//   "heave_cog", "accel_z_cog"       m, m/s^2   vertical motion and acceleration of G (small
+//                                               angles: z = x_3 + y_G x_4 - x_G x_5)
+//   for each output point P: "z_<P>", "accel_z_<P>", "rel_wave_<P>"
+//       (m, m/s^2, m: vertical motion and acceleration of the hull point, and the incident
+//        elevation there minus the point's vertical motion)
+//   "force_<mode>" for each free mode    N or N m   the total external force M x'' (hydrodynamic,
+//                                                   hydrostatic, weight, viscous) about the origin
+//
+// Equations (free modes f; the others held at 0): (M + A_inf)_ff x''_f = F_f with
+//   F = -A_inf U e(x') - C_a + [m-term rows: F_5 -= U H_3, F_6 += U H_2, H = -A_inf v - C_v]
+//       + F_exc(t) + F_hs + F_cf,   e(y) = (0, -y_6, y_5, 0, 0, 0), v = x' + U e(x)
+// (radiation_memory.h for C_a, C_v; wave_excitation_series.h for F_exc; hydrostatics: -C x
+// (linear) or the actual-hull pressure plus the weight minus their value at rest in calm water
+// (nonlinear, hull_pressure.h: the mesh attitude is taken as the calm-water equilibrium, and the
+// static residual is reported); F_cf the cross flow). Integration: classical Runge-Kutta 4 on
+// (x, x'); C_a, C_v at t_{n+1} need only samples up to t_n, so they are known before the step,
+// and at mid-step they are taken from the parabola through t_{n-1}, t_n, t_{n+1}.
+
+#include <array>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "absl/status/status.h"
+#include "absl/status/statusor.h"
+#include "core/analysis/channel_statistics.h"
+#include "core/motion/seakeeping_model.h"
+#include "core/waves/wave_component.h"
+
+namespace seaway::motion {
+
+struct OutputPoint {
+  std::string name;                                     // [A-Za-z0-9_]{1,32}
+  Eigen::Vector3d position_m = Eigen::Vector3d::Zero();  // ship frame, metres
+};
+
+// How the hydrostatic and incident-wave (Froude-Krylov) pressure is integrated.
+enum class FroudeKrylovModel {
+  kLinear,     // on the mean hull: C x and the linear Froude-Krylov force (body-linear throughout)
+  kNonlinear,  // on the actual submerged hull under the undisturbed wave (formulation section 6:
+               // linear in the crest above z = 0, zero above a trough), weight included
+};
+
+struct RunSettings {
+  double duration_s = 0.0;  // (0, 86400] s; steps = round(duration / dt)
+  std::array<bool, 6> free_modes{false, false, true, false, true, false};  // heave and pitch
+  std::vector<OutputPoint> points;                                         // at most 32
+  FroudeKrylovModel froude_krylov = FroudeKrylovModel::kNonlinear;
+  double ramp_s = 10.0;          // raised-cosine ramp of the wave, [0, duration] s
+  double transient_s = 0.0;      // skipped by the statistics, [0, duration) s
+  // Viscous cross-flow damping strip by strip, F_z = -(1/2) rho C_D S |V_r| V_r (paper eq. 12;
+  // seakeeping_model.h strips): C_D in [0, 2], 0 = none. The paper gives only its range
+  // (0.25 .. 1.33, by section shape) and no rule, so it is the user's choice here.
+  double cross_flow_cd = 0.0;
+  int batch_steps = 200;         // time steps per streamed batch, [1, 100000]
+  // InvalidArgumentError naming the field, its value and the allowed range.
+  absl::Status Validate() const;
+};
+
+struct ChannelInfo {
+  std::string name;
+  std::string unit;
+};
+
+// One streamed piece of the record: rows first_step .. first_step + values.rows() - 1.
+struct RunBatch {
+  int first_step = 0;
+  Eigen::MatrixXd values;       // rows = time steps, columns = channels (RunChannels order)
+  double fraction_done = 0.0;   // (first_step + rows) / (steps + 1)
+};
+
+// Called after each batch; return false to cancel (the run then returns CancelledError).
+using BatchSink = std::function<bool(const RunBatch&)>;
+
+struct RunResult {
+  double time_step_s = 0.0;
+  int steps = 0;                          // samples t_0 .. t_steps
+  std::vector<ChannelInfo> channels;
+  Eigen::MatrixXd values;                 // (steps + 1) x channels
+  // Per channel, over t >= transient_s (analysis/channel_statistics.h), and the paper's ratio
+  // std(channel) / std(wave) (Fig. 5-6; 1 for "wave" itself).
+  std::vector<analysis::ChannelStatistics> statistics;
+  std::vector<double> std_ratio_to_wave;
+  double seconds = 0.0;                   // wall time of the integration
+  // Nonlinear model: the hydrostatic force plus weight of the hull at rest in calm water (N, N m),
+  // balanced by a constant force in the run; non-zero when the mesh attitude and mass
+  // properties are not an equilibrium. Zero for the linear model.
+  Eigen::Matrix<double, 6, 1> static_residual = Eigen::Matrix<double, 6, 1>::Zero();
+};
+
+// The channels of a run with these settings on this model (known before it starts).
+absl::StatusOr<std::vector<ChannelInfo>> RunChannels(const SeakeepingModel& model,
+                                                     const RunSettings& settings);
+
+// Runs the ship in the sea `components` (waves/discretisation.h; regular: one component).
+// InvalidArgument for bad settings or components; Cancelled when the sink returns false;
+// Internal when the integration diverges (non-finite state: the step and mode named).
+absl::StatusOr<RunResult> RunSeakeeping(const SeakeepingModel& model,
+                                        const std::vector<waves::WaveComponent>& components,
+                                        const RunSettings& settings, const BatchSink& sink);
+
+}  // namespace seaway::motion
