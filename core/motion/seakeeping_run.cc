@@ -9,6 +9,7 @@
 #include <Eigen/LU>
 
 #include "absl/strings/str_format.h"
+#include "core/bem/wave_excitation.h"
 #include "core/motion/hull_pressure.h"
 #include "core/motion/radiation_memory.h"
 #include "core/motion/wave_excitation_series.h"
@@ -208,6 +209,18 @@ absl::StatusOr<RunResult> RunSeakeeping(const SeakeepingModel& model,
   if (steps < 2) {
     return absl::InvalidArgumentError(absl::StrFormat(
         "duration_s = %g gives %d steps of dt = %g s; at least 2", settings.duration_s, steps, dt));
+  }
+  // Every component must be resolved by the time step: |omega_e| < pi / dt (Nyquist), else it
+  // aliases into the record and the tables' memory.
+  for (std::size_t m = 0; m < components.size(); ++m) {
+    const waves::WaveComponent& w = components[m];
+    const double we = bem::EncounterFrequency(w.omega_rad_s, w.heading_deg, model.speed_m_s(), model.gravity_m_s2());
+    if (!(std::abs(we) < kPi / dt)) {
+      return absl::InvalidArgumentError(absl::StrFormat(
+          "component %d: omega = %g rad/s meets the ship at omega_e = %g rad/s, beyond the Nyquist "
+          "frequency pi / dt = %g rad/s of dt = %g s; lower the spectrum's omega_max or dt",
+          m + 1, w.omega_rad_s, we, kPi / dt, dt));
+    }
   }
   Dynamics d;
   d.model = &model;

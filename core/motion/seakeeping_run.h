@@ -110,7 +110,8 @@ absl::StatusOr<std::vector<ChannelInfo>> RunChannels(const SeakeepingModel& mode
                                                      const RunSettings& settings);
 
 // Runs the ship in the sea `components` (waves/discretisation.h; regular: one component).
-// InvalidArgument for bad settings or components; Cancelled when the sink returns false;
+// InvalidArgument for bad settings or components (also a component whose encounter frequency
+// is not below the Nyquist frequency pi / dt); Cancelled when the sink returns false;
 // Internal when the integration diverges (non-finite state: the step and mode named).
 absl::StatusOr<RunResult> RunSeakeeping(const SeakeepingModel& model,
                                         const std::vector<waves::WaveComponent>& components,
