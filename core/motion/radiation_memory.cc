@@ -32,8 +32,11 @@ void RadiationMemory::Convolve(Vector6d* with_rate, Vector6d* with_velocity) con
   for (int m = 1; m <= mmax; ++m) {
     const std::size_t slot = static_cast<std::size_t>((n - m) % lags_);
     const Eigen::Matrix<double, 6, 6>& k = kernel_[static_cast<std::size_t>(m - 1)];
-    ca.noalias() += k * a_[slot];
-    cv.noalias() += k * v_[slot];
+    // The first sample (t_0) is the lower end of the integral over [0, t_n]: trapezoid weight
+    // 1/2 (unless it is also the lag-L end, whose kernel entry already carries the 1/2).
+    const double end = (n - m == 0 && m < lags_) ? 0.5 : 1.0;
+    ca.noalias() += end * (k * a_[slot]);
+    cv.noalias() += end * (k * v_[slot]);
   }
   *with_rate = ca;
   *with_velocity = cv;

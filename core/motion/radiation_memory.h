@@ -4,8 +4,10 @@
 // tapered record f_kj(t_m), m = 0..L (f(0) = 0, f(t_L) = 0 after the taper), at t_n
 //   with the rate:      C_a,k(t_n) = dt sum_{m=1}^{L} w_m sum_j f_kj(t_m) v_j'(t_{n-m})
 //   with the velocity:  C_v,k(t_n) = dt sum_{m=1}^{L} w_m sum_j f_kj(t_m) v_j(t_{n-m})
-// (trapezoid, w_L = 1/2, w_m = 1 otherwise; the m = 0 term vanishes because f(0) = 0, so the
-// sums at t_n need only samples before t_n; the ship is at rest before t = 0). Then the
+// (trapezoid over [0, min(t_n, t_L)]: w_L = 1/2 and, while n <= L, w_n = 1/2 for the first
+// sample t_0, w_m = 1 otherwise; the m = 0 term vanishes because f(0) = 0, so the sums at t_n
+// need only samples before t_n; nothing moves before t = 0, so a start with v(0) or v'(0) not
+// zero, e.g. a free decay, is integrated to O(dt^2)). Then the
 // velocity problems' force is -A_inf v' - C_a (int K v dtau integrated by parts, K = f') and its
 // time integral H = -A_inf v - C_v (for the m-term rows F_5 -= U H_3, F_6 += U H_2).
 

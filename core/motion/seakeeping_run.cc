@@ -157,6 +157,19 @@ absl::Status RunSettings::Validate() const {
   if (!(cross_flow_cd >= 0.0 && cross_flow_cd <= 2.0)) {
     return absl::InvalidArgumentError(absl::StrFormat("cross_flow_cd = %g is outside [0, 2]", cross_flow_cd));
   }
+  for (int j = 0; j < 6; ++j) {
+    const double x0 = initial_displacement[static_cast<std::size_t>(j)];
+    const double limit = j < 3 ? 100.0 : 0.5;
+    if (!(std::abs(x0) <= limit)) {
+      return absl::InvalidArgumentError(absl::StrFormat(
+          "initial_displacement[%d] (%s) = %g is outside [-%g, %g] %s", j, kModeNames[j], x0, limit,
+          limit, j < 3 ? "m" : "rad"));
+    }
+    if (x0 != 0.0 && !free_modes[static_cast<std::size_t>(j)]) {
+      return absl::InvalidArgumentError(absl::StrFormat(
+          "initial_displacement[%d] (%s) = %g but the mode is not free", j, kModeNames[j], x0));
+    }
+  }
   if (batch_steps < 1 || batch_steps > 100000) {
     return absl::InvalidArgumentError(absl::StrFormat("batch_steps = %d is outside [1, 100000]", batch_steps));
   }
@@ -270,7 +283,7 @@ absl::StatusOr<RunResult> RunSeakeeping(const SeakeepingModel& model,
   out.values.resize(steps + 1, nc);
 
   RadiationMemory memory(model.tapered_response(), dt);
-  Vector6d x = Vector6d::Zero(), xd = Vector6d::Zero();
+  Vector6d x = Eigen::Map<const Vector6d>(settings.initial_displacement.data()), xd = Vector6d::Zero();
   Vector6d ca, cv, ca_prev = Vector6d::Zero(), cv_prev = Vector6d::Zero();
   memory.Convolve(&ca, &cv);  // t_0: nothing yet
   const Eigen::Vector3d& g = d.cog;

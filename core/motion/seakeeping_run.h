@@ -7,7 +7,8 @@
 // waterplane, advancing at U in +x). Modes 0..5 = surge, sway, heave, roll, pitch, yaw of the
 // mesh origin (rotations right-handed: positive pitch puts the bow down). Time t = n dt,
 // n = 0 .. steps, dt = the tables' time step; the ship starts at rest in its mean position at
-// t = 0 and the incident wave is raised smoothly over ramp_s.
+// t = 0 (or displaced by initial_displacement, for free decay) and the incident wave is raised
+// smoothly over ramp_s.
 //
 // Channels (RunChannels, in this order; SI units):
 //   "wave"                           m       incident elevation at the ship-frame origin
@@ -70,6 +71,9 @@ struct RunSettings {
   // (0.25 .. 1.33, by section shape) and no rule, so it is the user's choice here.
   double cross_flow_cd = 0.0;
   int batch_steps = 200;         // time steps per streamed batch, [1, 100000]
+  // Displacement at t = 0 (m, rad; the ship at rest otherwise): a free-decay test. Only free
+  // modes may be non-zero; |translation| <= 100 m, |rotation| <= 0.5 rad.
+  std::array<double, 6> initial_displacement{0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
   // InvalidArgumentError naming the field, its value and the allowed range.
   absl::Status Validate() const;
 };
