@@ -12,6 +12,7 @@
 #include "client/cli_args.h"
 #include "client/hull_commands.h"
 #include "client/hydrodynamics_commands.h"
+#include "client/run_commands.h"
 #include "client/usage.h"
 
 namespace {
@@ -33,9 +34,13 @@ int main(int argc, char** argv) {
   const std::set<std::string> value_flags = {
       "--server", "--timeout",  "--mesh", "--format",       "--scale",    "--builtin", "--mass",
       "--lcg",    "--tcg",      "--vcg",  "--kg",           "--gyradius", "--rho",     "--gravity",
-      "--out",    "--speed-kn", "--dt",   "--memory-steps", "--omega"};
-  const std::set<std::string> switch_flags = {"--json", "--help", "-h"};
-  const std::set<std::string> repeatable_flags = {"--heading"};
+      "--out",    "--speed-kn", "--dt",   "--memory-steps", "--omega",
+      // run, runs list
+      "--regular", "--jonswap", "--spectrum", "--duration", "--seed", "--components", "--modes",
+      "--route", "--ramp", "--transient", "--cross-flow-cd", "--hull", "--hs", "--tp", "--since",
+      "--until", "--limit"};
+  const std::set<std::string> switch_flags = {"--json", "--help", "-h", "--linear-fk"};
+  const std::set<std::string> repeatable_flags = {"--heading", "--point"};
   absl::StatusOr<ParsedArgs> args = ParseArgs(std::vector<std::string>(argv + 1, argv + argc),
                                               value_flags, switch_flags, repeatable_flags);
   if (!args.ok()) {
@@ -82,10 +87,14 @@ int main(int argc, char** argv) {
     status = RunPrepareCommand(context, rest);
   } else if (command == "coefficients") {
     status = RunCoefficientsCommand(context, rest);
+  } else if (command == "run") {
+    status = RunRunCommand(context, rest);
+  } else if (command == "runs") {
+    status = RunRunsCommand(context, rest);
   } else {
     std::fprintf(stderr,
-                 "seaway: unknown command '%s' (allowed: hull, health, prepare, coefficients; "
-                 "see --help)\n",
+                 "seaway: unknown command '%s' (allowed: hull, health, prepare, coefficients, "
+                 "run, runs; see --help)\n",
                  command.c_str());
     return kExitUsage;
   }

@@ -23,9 +23,9 @@ std::string FormatProgressBar(const v1::TablesProgress& p, int width) {
                          std::string(width - filled, '-'), 100.0 * f, Eta(p.eta_s()));
 }
 
-std::string FormatProgressLine(const v1::TablesProgress& p) {
+std::string FormatProgressLine(const v1::TablesProgress& p, const std::string& label) {
   const std::string eta = Eta(p.eta_s());
-  return absl::StrFormat("tables: %s %.0f%%%s", p.phase(),
+  return absl::StrFormat("%s: %s %.0f%%%s", label, p.phase(),
                          100.0 * std::clamp(p.fraction(), 0.0, 1.0),
                          eta.empty() ? "" : " (" + eta + ")");
 }
@@ -39,7 +39,7 @@ void ProgressDisplay::Update(const v1::TablesProgress& p) {
     if (p.phase() == last_phase_ && decile == last_decile_) return;
     last_phase_ = p.phase();
     last_decile_ = decile;
-    std::fprintf(out_, "%s\n", FormatProgressLine(p).c_str());
+    std::fprintf(out_, "%s\n", FormatProgressLine(p, label_).c_str());
   }
   std::fflush(out_);
 }

@@ -48,9 +48,37 @@ Commands:
       Each file starts with '#' lines: hull, speed, dt, K, frame, units, phase convention.
       Modes 1-6 about the mesh origin. Phases: exp(+i omega_e t), relative to the wave crest
       at the ship-frame origin.
-  Streaming commands (prepare, coefficients) wait for the server without a deadline unless
-  --timeout is given.
-IDs and HULL: the full id or a unique prefix of at least 8 characters.
+  run HULL --speed-kn V --heading DEG (--regular a=A,T=T | --jonswap hs=HS,tp=TP[,gamma=G] |
+      --spectrum FILE) --duration S [--dt S] [--memory-steps K] [--seed N] [--components N]
+      [--point NAME=X,Y,Z ...] [--modes heave,pitch] [--route response|direct] [--linear-fk]
+      [--ramp S] [--transient S] [--cross-flow-cd CD] [--out FILE.csv]
+      Runs the ship at V knots in the sea state (prepares the tables if needed), with a
+      progress bar, and prints the statistics table: mean, standard deviation, significant
+      amplitude (2 std), min, max, crests, troughs and std / std of the wave per channel.
+      An identical request is answered from the stored run ("cached"; nothing recomputed).
+      --regular a=,T=     amplitude m, period s
+      --jonswap           Hs m, Tp s, gamma (default 3.3); --components N (default 200) and
+                          --seed N (default 1) give the random components of a spectrum
+      --spectrum FILE     rows "omega,S" (rad/s, m^2 s/rad); '#' comments, optional header
+      --modes             free modes among surge,sway,heave,roll,pitch,yaw (default heave,pitch)
+      --point NAME=X,Y,Z  outputs z_NAME, accel_z_NAME, rel_wave_NAME at a hull point (mesh
+                          frame, m); repeat for more points
+      --linear-fk         Froude-Krylov and hydrostatics on the mean hull (default: nonlinear,
+                          on the actual wetted hull)
+      --ramp S            the wave is raised over S seconds (default min(10, duration))
+      --transient S       statistics skip t < S (default 0)
+      --cross-flow-cd CD  viscous cross-flow drag coefficient, 0..2 (default 0: none)
+      --out FILE.csv      time_s and one column per channel, '#' lines giving the run
+      Limits: duration (0, 86400] s, 2..1000000 steps, at most 32 points, N 1..10000.
+  runs list [--hull ID] [--speed-kn V|MIN:MAX] [--heading DEG|MIN:MAX] [--hs M|MIN:MAX]
+            [--tp S|MIN:MAX] [--since DATE] [--until DATE] [--limit N]
+      Stored runs, newest first. Ranges are inclusive, either end may be empty ("3:");
+      Hs/Tp are H = 2a and T for regular waves. DATE is UTC, YYYY-MM-DD[THH:MM:SS].
+  runs show ID                   the stored run's request and statistics table
+  runs export ID --out FILE.csv  the stored run's time series (as run --out)
+  Streaming commands (prepare, coefficients, run) wait for the server without a deadline
+  unless --timeout is given; interrupting `run` cancels it (nothing is stored).
+IDs and HULL: the full id (hull or run) or a unique prefix of at least 8 characters.
 
 Built-in hulls (--builtin SPEC), SPEC = NAME[:KEY=VALUE[,KEY=VALUE]...]:
   hemisphere:radius=R,panels=N                floating hemisphere (defaults R 1 m, N 600)

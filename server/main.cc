@@ -15,12 +15,16 @@
 
 #include "absl/strings/str_format.h"
 #include "server/coefficient_calculator.h"
+#include "server/core_run_executor.h"
 #include "server/hull_service.h"
 #include "server/hydrodynamics_service.h"
 #include "server/request_log.h"
+#include "server/run_coordinator.h"
+#include "server/run_service.h"
 #include "server/server_options.h"
 #include "server/table_registry.h"
 #include "storage/database.h"
+#include "storage/run_store.h"
 #include "storage/table_store.h"
 
 namespace {
@@ -82,6 +86,11 @@ int main(int argc, char** argv) {
   TableRegistry tables(&table_store, options->data_dir, TableRegistryOptions{});
   CoefficientCalculator coefficients(&store, &tables);
   HydrodynamicsServiceImpl hydrodynamics_service(&store, &tables, &coefficients);
+  // Seakeeping runs: finished runs recorded in the same database.
+  seaway::storage::RunStore run_store(database->get());
+  CoreRunExecutor run_executor(&tables);
+  RunCoordinator runs(&store, &run_store, &run_executor);
+  RunServiceImpl run_service(&runs);
 
   grpc::EnableDefaultHealthCheckService(true);
   grpc::ServerBuilder builder;
@@ -93,6 +102,7 @@ int main(int argc, char** argv) {
   builder.SetMaxReceiveMessageSize(static_cast<int>(options->limits.max_mesh_bytes + (1 << 20)));
   builder.RegisterService(&hull_service);
   builder.RegisterService(&hydrodynamics_service);
+  builder.RegisterService(&run_service);
   std::unique_ptr<grpc::Server> server = builder.BuildAndStart();
   if (server == nullptr || port == 0) {
     return Fail("cannot listen on " + options->listen + " (address in use or not local?)");

@@ -33,6 +33,7 @@ absl::StatusOr<StoredHull> LoadStoredHull(storage::HullStore& store,
   absl::StatusOr<mesh::PanelMesh> wetted = mesh::ClipAtWaterplane(*surface, {});
   if (!wetted.ok()) return wetted.status();
   out.wetted = std::move(*wetted);
+  out.surface = std::move(*surface);
   return out;
 }
 

@@ -1,7 +1,8 @@
 #pragma once
-// A registered hull as the hydrodynamics service needs it: the stored record, its summary, the
-// wetted mesh (the surface clipped at z = 0, exactly the mesh its hydrostatics were computed
-// on at registration) and its environment.
+// A registered hull as the hydrodynamics and run services need it: the stored record, its
+// summary, the whole hull surface as registered (above the waterline too, for the nonlinear
+// hydrostatic and Froude-Krylov pressure of runs), the wetted mesh (the surface clipped at z = 0,
+// exactly the mesh its hydrostatics were computed on at registration) and its environment.
 
 #include <string>
 #include <string_view>
@@ -18,6 +19,7 @@ namespace seaway::server {
 struct StoredHull {
   std::string id;                         // full id, 64 hex characters
   v1::Hull hull;                          // the summary stored at registration
+  mesh::PanelMesh surface;                // mesh frame, the hull as registered (not clipped)
   mesh::PanelMesh wetted;                 // mesh frame, panels below z = 0, normals into the fluid
   mesh::HydrostaticsOptions environment;  // rho, g of the hull
   bem::HullHash hash{};                   // the id as raw SHA-256 bytes

@@ -33,6 +33,35 @@ const std::vector<const char*>& SchemaMigrations() {
         ) STRICT;
         CREATE INDEX influence_tables_by_hull ON influence_tables (hull_id);
       )sql",
+      // 3: finished seakeeping runs, keyed by SHA-256 of the canonical request and code versions.
+      // A row is written in one transaction when the run has finished; nothing else is stored.
+      R"sql(
+        CREATE TABLE runs (
+          id              TEXT PRIMARY KEY NOT NULL,  -- SHA-256 hex of the key text
+          key_text        TEXT NOT NULL,              -- canonical request + code versions
+          status          TEXT NOT NULL CHECK (status = 'finished'),
+          hull_id         TEXT NOT NULL,              -- full hull id (hulls.id)
+          hull_name       TEXT NOT NULL,              -- the hull's name when the run was made
+          speed_m_s       REAL NOT NULL,              -- U
+          heading_deg     REAL NOT NULL,
+          sea_kind        TEXT NOT NULL,              -- "regular", "jonswap", "table"
+          hs_m            REAL NOT NULL,              -- 2a (regular) or 4 sqrt(m0)
+          tp_s            REAL NOT NULL,              -- T (regular) or 2 pi / omega_p
+          duration_s      REAL NOT NULL,
+          time_step_s     REAL NOT NULL,              -- dt
+          steps           INTEGER NOT NULL,           -- rows - 1
+          channel_count   INTEGER NOT NULL,
+          code_version    INTEGER NOT NULL,           -- the server's run code version
+          seconds         REAL NOT NULL,              -- wall time of the integration
+          created_unix_ms INTEGER NOT NULL,
+          request         BLOB NOT NULL,              -- serialised canonical request
+          channels        BLOB NOT NULL,              -- serialised channel list
+          statistics      BLOB NOT NULL,              -- serialised statistics table
+          vals            BLOB NOT NULL               -- (steps + 1) x channels float64, LE
+        ) STRICT;
+        CREATE INDEX runs_by_hull ON runs (hull_id, created_unix_ms);
+        CREATE INDEX runs_by_created ON runs (created_unix_ms, id);
+      )sql",
   };
   return kMigrations;
 }

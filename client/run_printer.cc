@@ -1,0 +1,216 @@
+#include "client/run_printer.h"
+
+#include <ctime>
+
+#include "absl/strings/str_cat.h"
+#include "absl/strings/str_format.h"
+#include "client/table_args.h"
+
+namespace seaway::client {
+namespace {
+
+constexpr const char* kModeNames[7] = {"?", "surge", "sway", "heave", "roll", "pitch", "yaw"};
+
+std::string Utc(long long unix_ms) {
+  const std::time_t t = static_cast<std::time_t>(unix_ms / 1000);
+  std::tm tm{};
+  gmtime_r(&t, &tm);
+  char text[32];
+  std::strftime(text, sizeof text, "%Y-%m-%d %H:%M:%S", &tm);
+  return text;
+}
+
+const char* RouteName(v1::DisturbanceRoute r) {
+  return r == v1::DISTURBANCE_ROUTE_DIRECT ? "direct" : "response";
+}
+
+const char* FroudeKrylovName(v1::FroudeKrylov f) {
+  return f == v1::FROUDE_KRYLOV_LINEAR ? "linear" : "nonlinear";
+}
+
+void WriteSeaJson(const v1::SeaState& sea, JsonWriter& json) {
+  json.BeginObject();
+  switch (sea.kind_case()) {
+    case v1::SeaState::kRegular:
+      json.Key("kind").String("regular");
+      json.Key("amplitude_m").Number(sea.regular().amplitude_m());
+      json.Key("period_s").Number(sea.regular().period_s());
+      break;
+    case v1::SeaState::kJonswap:
+      json.Key("kind").String("jonswap");
+      json.Key("hs_m").Number(sea.jonswap().hs_m());
+      json.Key("tp_s").Number(sea.jonswap().tp_s());
+      if (sea.jonswap().has_gamma()) json.Key("gamma").Number(sea.jonswap().gamma());
+      break;
+    case v1::SeaState::kTable:
+      json.Key("kind").String("table");
+      json.Key("rows").Integer(sea.table().omega_rad_s_size());
+      break;
+    default:
+      json.Key("kind").String("none");
+  }
+  if (sea.has_components()) json.Key("components").Integer(sea.components());
+  if (sea.has_seed()) json.Key("seed").Integer(static_cast<long long>(sea.seed()));
+  json.EndObject();
+}
+
+}  // namespace
+
+std::string DescribeSea(const v1::SeaState& sea) {
+  std::string s;
+  switch (sea.kind_case()) {
+    case v1::SeaState::kRegular:
+      return absl::StrFormat("regular wave a %.6g m, T %.6g s", sea.regular().amplitude_m(),
+                             sea.regular().period_s());
+    case v1::SeaState::kJonswap:
+      s = absl::StrFormat("JONSWAP Hs %.6g m, Tp %.6g s", sea.jonswap().hs_m(),
+                          sea.jonswap().tp_s());
+      if (sea.jonswap().has_gamma()) absl::StrAppend(&s, absl::StrFormat(", gamma %.6g", sea.jonswap().gamma()));
+      break;
+    case v1::SeaState::kTable:
+      s = absl::StrFormat("tabulated spectrum of %d rows", sea.table().omega_rad_s_size());
+      break;
+    default:
+      return "no sea state";
+  }
+  if (sea.has_components()) absl::StrAppend(&s, absl::StrFormat(", %d components", sea.components()));
+  if (sea.has_seed()) absl::StrAppend(&s, absl::StrFormat(", seed %d", sea.seed()));
+  return s;
+}
+
+std::string DescribeModes(const v1::RunRequest& request) {
+  std::string s;
+  for (int m : request.free_modes()) {
+    absl::StrAppend(&s, s.empty() ? "" : ",", kModeNames[m >= 1 && m <= 6 ? m : 0]);
+  }
+  return s.empty() ? "heave,pitch" : s;
+}
+
+std::string FormatStatistics(const v1::RunStatistics& statistics) {
+  std::string s = absl::StrFormat("%-22s %-8s %12s %12s %12s %12s %12s %7s %7s %10s\n", "channel",
+                                  "unit", "mean", "std", "sig.ampl", "min", "max", "crests",
+                                  "troughs", "std/wave");
+  for (const v1::ChannelStatistics& c : statistics.channels()) {
+    absl::StrAppend(&s, absl::StrFormat("%-22s %-8s %12.5g %12.5g %12.5g %12.5g %12.5g %7d %7d %10.4g\n",
+                                        c.name(), c.unit(), c.mean(), c.std_dev(),
+                                        c.significant_amplitude(), c.min(), c.max(), c.crests(),
+                                        c.troughs(), c.std_ratio_to_wave()));
+  }
+  for (const std::string& w : statistics.warnings()) absl::StrAppend(&s, "warning: ", w, "\n");
+  return s;
+}
+
+std::string FormatRunList(const v1::ListRunsResponse& runs) {
+  std::string s = absl::StrFormat("%-16s %-20s %-12s %8s %8s %-8s %7s %7s %9s %7s  %s\n", "id", "created (UTC)",
+                                  "hull", "kn", "heading", "sea", "Hs/H m", "Tp/T s", "duration", "dt",
+                                  "hull name");
+  for (const v1::RunSummary& r : runs.runs()) {
+    absl::StrAppend(&s, absl::StrFormat("%-16s %-20s %-12s %8.4g %8.4g %-8s %7.4g %7.4g %9.6g %7.4g  %s\n",
+                                        r.run_id().substr(0, 16), Utc(r.created_unix_ms()),
+                                        r.hull_id().substr(0, 12),
+                                        r.speed_m_s() / kMetresPerSecondPerKnot, r.heading_deg(),
+                                        r.sea_kind(), r.hs_m(), r.tp_s(), r.duration_s(),
+                                        r.time_step_s(), r.hull_name()));
+  }
+  if (runs.runs_size() == 0) absl::StrAppend(&s, "(no runs)\n");
+  return s;
+}
+
+std::string FormatRunRecord(const v1::RunRecord& record) {
+  const v1::RunSummary& m = record.summary();
+  const v1::RunRequest& q = record.request();
+  std::string s = absl::StrFormat("run %s\n", m.run_id());
+  absl::StrAppend(&s, absl::StrFormat("  hull      %s (%s)\n", m.hull_id(), m.hull_name()));
+  absl::StrAppend(&s, absl::StrFormat("  speed     %.6g m/s (%.6g kn), heading %.6g deg\n",
+                                      m.speed_m_s(), m.speed_m_s() / kMetresPerSecondPerKnot,
+                                      m.heading_deg()));
+  absl::StrAppend(&s, absl::StrFormat("  sea       %s\n", DescribeSea(q.sea())));
+  absl::StrAppend(&s, absl::StrFormat(
+                          "  time      %.6g s at dt %.6g s (%d steps), K %d, ramp %.6g s, "
+                          "statistics after %.6g s\n",
+                          m.duration_s(), m.time_step_s(), m.steps(), q.tables().memory_steps(),
+                          q.ramp_s(), q.transient_s()));
+  absl::StrAppend(&s, absl::StrFormat(
+                          "  model     modes %s, route %s, Froude-Krylov %s, cross-flow C_D %.6g\n",
+                          DescribeModes(q), RouteName(q.route()),
+                          FroudeKrylovName(q.froude_krylov()), q.cross_flow_cd()));
+  for (const v1::OutputPoint& p : q.points()) {
+    absl::StrAppend(&s, absl::StrFormat("  point     %s at (%.6g, %.6g, %.6g) m\n", p.name(),
+                                        p.position_m().x(), p.position_m().y(), p.position_m().z()));
+  }
+  absl::StrAppend(&s, absl::StrFormat("  stored    %s UTC; computed in %.2f s; code v%d, tables v%d\n",
+                                      Utc(m.created_unix_ms()), m.seconds(),
+                                      record.run_code_version(), record.table_code_version()));
+  v1::RunStatistics statistics;
+  *statistics.mutable_channels() = record.statistics();
+  absl::StrAppend(&s, FormatStatistics(statistics));
+  return s;
+}
+
+void WriteStatisticsJson(const v1::RunStatistics& statistics, JsonWriter& json) {
+  json.BeginArray();
+  for (const v1::ChannelStatistics& c : statistics.channels()) {
+    json.BeginObject()
+        .Key("name").String(c.name())
+        .Key("unit").String(c.unit())
+        .Key("mean").Number(c.mean())
+        .Key("std_dev").Number(c.std_dev())
+        .Key("significant_amplitude").Number(c.significant_amplitude())
+        .Key("min").Number(c.min())
+        .Key("max").Number(c.max())
+        .Key("crests").Integer(c.crests())
+        .Key("troughs").Integer(c.troughs())
+        .Key("std_ratio_to_wave").Number(c.std_ratio_to_wave())
+        .EndObject();
+  }
+  json.EndArray();
+}
+
+void WriteSummaryJson(const v1::RunSummary& r, JsonWriter& json) {
+  json.BeginObject()
+      .Key("run_id").String(r.run_id())
+      .Key("hull_id").String(r.hull_id())
+      .Key("hull_name").String(r.hull_name())
+      .Key("speed_m_s").Number(r.speed_m_s())
+      .Key("heading_deg").Number(r.heading_deg())
+      .Key("sea_kind").String(r.sea_kind())
+      .Key("hs_m").Number(r.hs_m())
+      .Key("tp_s").Number(r.tp_s())
+      .Key("duration_s").Number(r.duration_s())
+      .Key("time_step_s").Number(r.time_step_s())
+      .Key("steps").Integer(r.steps())
+      .Key("channels").Integer(r.channels())
+      .Key("created_unix_ms").Integer(r.created_unix_ms())
+      .Key("seconds").Number(r.seconds())
+      .EndObject();
+}
+
+void WriteRequestJson(const v1::RunRequest& q, JsonWriter& json) {
+  json.BeginObject()
+      .Key("hull_id").String(q.tables().hull_id())
+      .Key("speed_m_s").Number(q.tables().speed_m_s())
+      .Key("time_step_s").Number(q.tables().time_step_s())
+      .Key("memory_steps").Integer(q.tables().memory_steps())
+      .Key("heading_deg").Number(q.heading_deg())
+      .Key("sea");
+  WriteSeaJson(q.sea(), json);
+  json.Key("duration_s").Number(q.duration_s())
+      .Key("free_modes").String(DescribeModes(q))
+      .Key("route").String(RouteName(q.route()))
+      .Key("froude_krylov").String(FroudeKrylovName(q.froude_krylov()))
+      .Key("ramp_s").Number(q.ramp_s())
+      .Key("transient_s").Number(q.transient_s())
+      .Key("cross_flow_cd").Number(q.cross_flow_cd())
+      .Key("points").BeginArray();
+  for (const v1::OutputPoint& p : q.points()) {
+    json.BeginObject()
+        .Key("name").String(p.name())
+        .Key("x_m").Number(p.position_m().x())
+        .Key("y_m").Number(p.position_m().y())
+        .Key("z_m").Number(p.position_m().z())
+        .EndObject();
+  }
+  json.EndArray().EndObject();
+}
+
+}  // namespace seaway::client

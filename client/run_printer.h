@@ -1,0 +1,26 @@
+#pragma once
+// Text and JSON renderings of runs (runs.proto) for `seaway run` and `seaway runs ...`.
+
+#include <string>
+
+#include "client/json_writer.h"
+#include "seaway/v1/runs.pb.h"
+
+namespace seaway::client {
+
+// "JONSWAP Hs 3.5 m, Tp 7.8 s, gamma 3.3, 200 components, seed 1", "regular a 1 m, T 8 s", ...
+std::string DescribeSea(const v1::SeaState& sea);
+// "heave,pitch" (the free modes of a canonical request).
+std::string DescribeModes(const v1::RunRequest& request);
+// The statistics table, one line per channel, with a header line.
+std::string FormatStatistics(const v1::RunStatistics& statistics);
+// One header line and one line per run.
+std::string FormatRunList(const v1::ListRunsResponse& runs);
+// The stored run's request and summary, then its statistics table.
+std::string FormatRunRecord(const v1::RunRecord& record);
+
+void WriteStatisticsJson(const v1::RunStatistics& statistics, JsonWriter& json);  // an array
+void WriteSummaryJson(const v1::RunSummary& summary, JsonWriter& json);           // an object
+void WriteRequestJson(const v1::RunRequest& request, JsonWriter& json);           // an object
+
+}  // namespace seaway::client

@@ -1,0 +1,83 @@
+#include "server/core_run_executor.h"
+
+#include <utility>
+
+#include "absl/strings/str_format.h"
+#include "core/motion/seakeeping_run.h"
+#include "server/hydrodynamics_conversions.h"
+#include "server/run_sea.h"
+
+namespace seaway::server {
+namespace {
+
+motion::RunSettings MakeRunSettings(const RunSpec& spec) {
+  motion::RunSettings s;
+  s.duration_s = spec.duration_s;
+  s.free_modes = spec.free_modes;
+  s.points = spec.points;
+  s.froude_krylov = spec.froude_krylov;
+  s.ramp_s = spec.ramp_s;
+  s.transient_s = spec.transient_s;
+  s.cross_flow_cd = spec.cross_flow_cd;
+  s.batch_steps = kRunBatchSteps;
+  return s;
+}
+
+}  // namespace
+
+std::size_t CoreRunExecutor::models() const {
+  absl::MutexLock lock(&mutex_);
+  return models_.size();
+}
+
+absl::StatusOr<std::shared_ptr<const motion::SeakeepingModel>> CoreRunExecutor::Model(
+    const StoredHull& hull, const PreparedTables& prepared) {
+  const std::string key = prepared.key.Text();
+  absl::MutexLock lock(&mutex_);
+  auto it = models_.find(key);
+  if (it != models_.end()) return it->second.model;
+  absl::StatusOr<mesh::Hydrostatics> hydrostatics = StoredHydrostatics(hull);
+  if (!hydrostatics.ok()) return hydrostatics.status();
+  absl::StatusOr<std::shared_ptr<const motion::SeakeepingModel>> model =
+      motion::SeakeepingModel::Create(*prepared.tables, hull.surface, *hydrostatics);
+  if (!model.ok()) return model.status();
+  models_[key] = CachedModel{prepared.tables, *model};
+  return *model;
+}
+
+absl::StatusOr<motion::RunResult> CoreRunExecutor::Execute(const StoredHull& hull,
+                                                           const RunSpec& spec,
+                                                           RunObserver& observer) {
+  if (spec.route == RunRoute::kDirect) {
+    return absl::UnimplementedError(
+        "route = direct: not available yet (core/motion integrates the response route only); "
+        "use route response");
+  }
+  absl::StatusOr<std::vector<waves::WaveComponent>> components = RunWaveComponents(spec);
+  if (!components.ok()) return components.status();
+  bool stopped = false;
+  absl::StatusOr<PreparedTables> prepared =
+      tables_->Prepare(hull, spec.tables, [&](const ProgressSnapshot& snapshot) {
+        stopped = stopped || !observer.OnTablesProgress(snapshot);
+        return !stopped;
+      });
+  if (stopped) return absl::CancelledError("the client stopped waiting for the tables");
+  if (!prepared.ok()) return prepared.status();
+  absl::StatusOr<std::shared_ptr<const motion::SeakeepingModel>> model = Model(hull, *prepared);
+  if (!model.ok()) return model.status();
+
+  const motion::RunSettings settings = MakeRunSettings(spec);
+  absl::StatusOr<std::vector<motion::ChannelInfo>> channels =
+      motion::RunChannels(**model, settings);
+  if (!channels.ok()) return channels.status();
+  RunStart start;
+  start.channels = *channels;
+  start.time_step_s = (*model)->time_step_s();
+  start.steps = spec.steps;
+  ToProto(*prepared, hull, &start.tables);
+  if (!observer.OnStart(start)) return absl::CancelledError("the run was stopped before it began");
+  return motion::RunSeakeeping(**model, *components, settings,
+                               [&](const motion::RunBatch& batch) { return observer.OnBatch(batch); });
+}
+
+}  // namespace seaway::server

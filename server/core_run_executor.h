@@ -1,0 +1,47 @@
+#pragma once
+// The real run executor: prepares the influence tables through the registry (streaming their
+// progress), builds the hull's seakeeping model once per tables key and keeps it for the life of
+// the process (with the tables it refers to), discretises the sea (run_sea.h) and integrates the
+// motions with motion::RunSeakeeping, relaying each batch to the observer. Thread-safe: models
+// are shared read-only; one model is built at a time.
+
+#include <map>
+#include <memory>
+#include <string>
+
+#include "absl/base/thread_annotations.h"
+#include "absl/synchronization/mutex.h"
+#include "core/motion/seakeeping_model.h"
+#include "server/run_executor.h"
+#include "server/table_registry.h"
+
+namespace seaway::server {
+
+// Time steps per streamed batch (10 s of a run at dt = 0.05 s).
+inline constexpr int kRunBatchSteps = 200;
+
+class CoreRunExecutor final : public RunExecutor {
+ public:
+  explicit CoreRunExecutor(TableRegistry* tables) : tables_(tables) {}
+
+  // Errors: UNIMPLEMENTED for route direct (the core has the response route only), those of
+  // TableRegistry::Prepare, SeakeepingModel::Create (e.g. a rotation free without a radius of
+  // gyration) and RunSeakeeping; CANCELLED when the observer stops the run.
+  absl::StatusOr<motion::RunResult> Execute(const StoredHull& hull, const RunSpec& spec,
+                                            RunObserver& observer) override;
+  std::size_t models() const;  // models held in memory
+
+ private:
+  struct CachedModel {
+    std::shared_ptr<const bem::InfluenceTables> tables;  // the model refers to them
+    std::shared_ptr<const motion::SeakeepingModel> model;
+  };
+  absl::StatusOr<std::shared_ptr<const motion::SeakeepingModel>> Model(
+      const StoredHull& hull, const PreparedTables& prepared);
+
+  TableRegistry* tables_;
+  mutable absl::Mutex mutex_;
+  std::map<std::string, CachedModel> models_ ABSL_GUARDED_BY(mutex_);
+};
+
+}  // namespace seaway::server

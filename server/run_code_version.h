@@ -1,0 +1,12 @@
+#pragma once
+// The version of the code that computes a run's record. It is part of every run key
+// (server/run_request.h, RunKeyText), together with the table code version, so runs computed by
+// an older version are never served as current ones: BUMP IT whenever a change in core/motion,
+// core/waves or core/analysis (or in how the server builds a run from its request: batch layout
+// aside) changes the values or the statistics of a run for the same request.
+
+namespace seaway::server {
+
+inline constexpr int kRunCodeVersion = 1;
+
+}  // namespace seaway::server

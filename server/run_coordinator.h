@@ -1,0 +1,59 @@
+#pragma once
+// The run service's logic without gRPC (run_service.proto): validates a RunRequest, resolves the
+// hull, derives the run id from the canonical request and the code versions, and either streams
+// the stored run back (header.cached = true, nothing recomputed) or runs the executor, relaying
+// its messages in the stream's order (tables progress, header, batches, statistics) and storing
+// the run once it has finished, in one transaction. A cancelled, failed or inconsistent run is
+// never stored. Identical requests in flight at the same time both compute; the first to finish
+// stores, the second finds the row present (its result is the same computation).
+//
+// Streaming is synchronous: each batch is written (RunStream::Write blocks while the client's
+// flow-control window is full) before the executor computes the next, so a slow reader slows the
+// run instead of growing the server's memory. Thread-safe (the stores serialise database use).
+
+#include "absl/status/status.h"
+#include "absl/status/statusor.h"
+#include "seaway/v1/runs.pb.h"
+#include "server/run_executor.h"
+#include "storage/hull_store.h"
+#include "storage/run_store.h"
+
+namespace seaway::server {
+
+// Rows per batch when a stored run is streamed back.
+inline constexpr int kReplayBatchRows = 2000;
+
+// The destination of one Run call.
+class RunStream {
+ public:
+  virtual ~RunStream() = default;
+  // Blocks until the message is accepted; false when the client has gone.
+  virtual bool Write(const v1::RunResponse& response) = 0;
+  // True once the client has cancelled (or its deadline passed).
+  virtual bool Cancelled() const = 0;
+};
+
+class RunCoordinator {
+ public:
+  // All pointers must outlive the coordinator.
+  RunCoordinator(storage::HullStore* hulls, storage::RunStore* runs, RunExecutor* executor)
+      : hulls_(hulls), runs_(runs), executor_(executor) {}
+
+  // OK once the statistics were written. Errors: INVALID_ARGUMENT (field, value, range),
+  // NOT_FOUND (hull), CANCELLED (the client went away; nothing stored), the executor's errors,
+  // DATA_LOSS for a damaged stored run.
+  absl::Status Run(const v1::RunRequest& request, RunStream& stream);
+  // NOT_FOUND for an unknown id; INVALID_ARGUMENT for a malformed or ambiguous one.
+  absl::StatusOr<v1::RunRecord> Get(const v1::GetRunRequest& request);
+  // INVALID_ARGUMENT for bad filters; NOT_FOUND for an unknown hull.
+  absl::StatusOr<v1::ListRunsResponse> List(const v1::ListRunsRequest& request);
+
+ private:
+  absl::Status Replay(const storage::RunRecordRow& row, RunStream& stream);
+
+  storage::HullStore* hulls_;
+  storage::RunStore* runs_;
+  RunExecutor* executor_;
+};
+
+}  // namespace seaway::server

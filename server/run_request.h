@@ -1,0 +1,89 @@
+#pragma once
+// Validation of a wire RunRequest (runs.proto) into a RunSpec with every default filled in, and
+// the run's canonical form: the request as stored (full hull id, defaults explicit) and the key
+// text whose SHA-256 is the run id. Errors are INVALID_ARGUMENT naming the wire field
+// ("sea.jonswap.hs_m"), the value and the allowed range.
+//
+// Two requests get the same id exactly when they ask for the same computation: the same hull
+// (full id), U, dt, K, g (bit for bit), heading, sea (a regular wave by a and T; a spectrum by
+// its parameters or rows, N and seed), duration, free modes, output points (in order), route,
+// Froude-Krylov model, ramp, transient and cross-flow C_D, and the same run and table code versions.
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "absl/status/statusor.h"
+#include "core/motion/seakeeping_run.h"
+#include "seaway/v1/runs.pb.h"
+#include "server/table_settings.h"
+
+namespace seaway::server {
+
+inline constexpr int kDefaultWaveComponents = 200;
+inline constexpr std::uint64_t kDefaultWaveSeed = 1;
+inline constexpr double kDefaultJonswapGamma = 3.3;
+inline constexpr double kMaxRunDuration_s = 86400.0;
+inline constexpr int kMaxRunSteps = 1000000;
+// (steps + 1) x channels; bounds the record held in memory, stored and sent (200 MB).
+inline constexpr std::int64_t kMaxRunValues = 25000000;
+inline constexpr int kMaxOutputPoints = 32;
+inline constexpr double kMaxPointCoordinate_m = 10000.0;
+inline constexpr double kDefaultRamp_s = 10.0;  // motion::RunSettings::ramp_s
+inline constexpr int kMinRunSteps = 2;          // motion::RunSeakeeping
+inline constexpr double kMaxCrossFlowCd = 2.0;  // motion::RunSettings::cross_flow_cd
+
+enum class SeaKind { kRegular, kJonswap, kTable };
+enum class RunRoute { kResponse, kDirect };
+
+struct SeaSpec {
+  SeaKind kind = SeaKind::kRegular;
+  double amplitude_m = 0.0;  // regular
+  double period_s = 0.0;     // regular
+  double hs_m = 0.0;         // jonswap
+  double tp_s = 0.0;         // jonswap
+  double gamma = 0.0;        // jonswap
+  std::vector<double> table_omega_rad_s;  // table rows
+  std::vector<double> table_density;      // m^2 s/rad
+  int components = kDefaultWaveComponents;  // spectra
+  std::uint64_t seed = kDefaultWaveSeed;    // spectra
+  // Filter quantities (runs.proto RunSummary): 2a and T, or 4 sqrt(m0) and 2 pi / omega_p.
+  double summary_hs_m = 0.0;
+  double summary_tp_s = 0.0;
+};
+
+struct RunSpec {
+  TableRequest tables;       // hull as given, U, dt, K
+  double heading_deg = 0.0;  // [-360, 360], -0 normalised to +0
+  SeaSpec sea;
+  double duration_s = 0.0;
+  int steps = 0;                            // round(duration / dt)
+  std::array<bool, 6> free_modes{};         // surge .. yaw
+  std::vector<motion::OutputPoint> points;  // in request order
+  RunRoute route = RunRoute::kResponse;
+  motion::FroudeKrylovModel froude_krylov = motion::FroudeKrylovModel::kNonlinear;
+  double ramp_s = 0.0;
+  double transient_s = 0.0;
+  double cross_flow_cd = 0.0;  // [0, 2], 0 = no viscous cross-flow damping
+};
+
+absl::StatusOr<RunSpec> ValidateRunRequest(const v1::RunRequest& request);
+
+// The canonical request as stored: `full_hull_id`, defaults explicit, free modes in mode order,
+// components and seed cleared for a regular wave.
+v1::RunRequest CanonicalRunRequest(const RunSpec& spec, const std::string& full_hull_id);
+
+// "seaway.run code=<v> tables=<v> hull=<id> g=<%.17g> U=... dt=... K=... heading=... ..." with
+// every double in %.17g (equal texts mean bit-equal numbers); a table's rows enter through
+// their SHA-256.
+std::string RunKeyText(const RunSpec& spec, const std::string& full_hull_id, double gravity_m_s2,
+                       int run_code_version, int table_code_version);
+
+// SHA-256 hex of the key text: the run id.
+std::string RunId(const std::string& key_text);
+
+const char* SeaKindName(SeaKind kind);  // "regular", "jonswap", "table"
+const char* ModeName(int mode);         // 0..5: "surge" .. "yaw"
+
+}  // namespace seaway::server

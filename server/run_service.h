@@ -1,0 +1,26 @@
+#pragma once
+// gRPC adapter of the run service (run_service.proto): wraps the ServerWriter and ServerContext
+// as a RunStream, calls RunCoordinator, maps the status, logs one line per request. No logic
+// lives here.
+
+#include "seaway/v1/run_service.grpc.pb.h"
+#include "server/run_coordinator.h"
+
+namespace seaway::server {
+
+class RunServiceImpl final : public v1::RunService::Service {
+ public:
+  explicit RunServiceImpl(RunCoordinator* runs) : runs_(runs) {}
+
+  grpc::Status Run(grpc::ServerContext* context, const v1::RunRequest* request,
+                   grpc::ServerWriter<v1::RunResponse>* writer) override;
+  grpc::Status GetRun(grpc::ServerContext* context, const v1::GetRunRequest* request,
+                      v1::RunRecord* response) override;
+  grpc::Status ListRuns(grpc::ServerContext* context, const v1::ListRunsRequest* request,
+                        v1::ListRunsResponse* response) override;
+
+ private:
+  RunCoordinator* runs_;
+};
+
+}  // namespace seaway::server

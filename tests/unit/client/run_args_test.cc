@@ -1,0 +1,160 @@
+// The client's `run` and `runs list` options: sea states, points, modes, a spectrum file's text,
+// list ranges and dates, and the run CSV file.
+#include "client/run_args.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "client/run_csv.h"
+#include "client/table_args.h"
+
+namespace seaway::client {
+namespace {
+
+using ::testing::HasSubstr;
+using ::testing::StartsWith;
+
+ParsedArgs Parse(const std::vector<std::string>& words) {
+  absl::StatusOr<ParsedArgs> a = ParseArgs(
+      words,
+      {"--speed-kn", "--dt", "--memory-steps", "--regular", "--jonswap", "--spectrum", "--duration",
+       "--seed", "--components", "--modes", "--route", "--ramp", "--transient", "--cross-flow-cd",
+       "--hull", "--hs", "--tp", "--since", "--until", "--limit"},
+      {"--linear-fk"}, {"--heading", "--point"});
+  EXPECT_TRUE(a.ok()) << a.status();
+  return *a;
+}
+
+TEST(RunArgsTest, JonswapRunWithPointsAndModes) {
+  absl::StatusOr<v1::RunRequest> r = ParseRunRequest(
+      "abcdef01", Parse({"--speed-kn", "25", "--heading", "180", "--jonswap",
+                         "hs=3.5,tp=7.8,gamma=3.3", "--duration", "1800", "--seed", "7",
+                         "--components", "150", "--point", "bow=50,0,2", "--point=stern=-5,1,0",
+                         "--modes", "heave,Pitch,roll", "--route", "direct", "--linear-fk"}));
+  ASSERT_TRUE(r.ok()) << r.status();
+  EXPECT_DOUBLE_EQ(r->tables().speed_m_s(), 25 * kMetresPerSecondPerKnot);
+  EXPECT_EQ(r->heading_deg(), 180);
+  EXPECT_EQ(r->sea().jonswap().hs_m(), 3.5);
+  EXPECT_EQ(r->sea().jonswap().tp_s(), 7.8);
+  EXPECT_EQ(r->sea().jonswap().gamma(), 3.3);
+  EXPECT_EQ(r->sea().seed(), 7u);
+  EXPECT_EQ(r->sea().components(), 150);
+  EXPECT_EQ(r->duration_s(), 1800);
+  ASSERT_EQ(r->points_size(), 2);
+  EXPECT_EQ(r->points(1).name(), "stern");
+  EXPECT_EQ(r->points(1).position_m().y(), 1);
+  ASSERT_EQ(r->free_modes_size(), 3);
+  EXPECT_EQ(r->free_modes(1), v1::MODE_PITCH);
+  EXPECT_EQ(r->route(), v1::DISTURBANCE_ROUTE_DIRECT);
+  EXPECT_EQ(r->froude_krylov(), v1::FROUDE_KRYLOV_LINEAR);
+  EXPECT_FALSE(r->has_ramp_s());
+  EXPECT_FALSE(r->tables().has_time_step_s());  // server default
+}
+
+TEST(RunArgsTest, RegularWaveAndItsErrors) {
+  absl::StatusOr<v1::RunRequest> r = ParseRunRequest(
+      "abcdef01", Parse({"--speed-kn", "0", "--heading", "90", "--regular", "a=0.5,T=6",
+                         "--duration", "60", "--ramp", "5", "--transient", "20"}));
+  ASSERT_TRUE(r.ok()) << r.status();
+  EXPECT_EQ(r->sea().regular().amplitude_m(), 0.5);
+  EXPECT_EQ(r->sea().regular().period_s(), 6);
+  EXPECT_EQ(r->ramp_s(), 5);
+  EXPECT_EQ(r->transient_s(), 20);
+  EXPECT_EQ(r->froude_krylov(), v1::FROUDE_KRYLOV_NONLINEAR);
+  const std::vector<std::string> base = {"--speed-kn", "0", "--heading", "90", "--duration", "60"};
+  auto error = [&](std::vector<std::string> extra) {
+    std::vector<std::string> w = base;
+    w.insert(w.end(), extra.begin(), extra.end());
+    return std::string(ParseRunRequest("abcdef01", Parse(w)).status().message());
+  };
+  EXPECT_THAT(error({"--regular", "a=0.5"}), HasSubstr("give both a="));
+  EXPECT_THAT(error({"--regular", "h=1,T=2"}), HasSubstr("expected a=AMPLITUDE_M,T=PERIOD_S"));
+  EXPECT_THAT(error({"--regular", "a=x,T=2"}), HasSubstr("--regular a = 'x'"));
+  EXPECT_THAT(error({}), HasSubstr("give exactly one sea state"));
+  EXPECT_THAT(error({"--regular", "a=1,T=2", "--jonswap", "hs=1,tp=2"}),
+              HasSubstr("exactly one sea state"));
+  EXPECT_THAT(error({"--regular", "a=1,T=2", "--seed", "3"}), HasSubstr("apply to spectra"));
+  EXPECT_THAT(error({"--jonswap", "hs=1"}), HasSubstr("give hs= "));
+  EXPECT_THAT(error({"--jonswap", "hs=1,tp=2", "--modes", "heave,bob"}), HasSubstr("'bob' is not a mode"));
+  EXPECT_THAT(error({"--jonswap", "hs=1,tp=2", "--point", "bow"}), HasSubstr("expected NAME=X,Y,Z"));
+  EXPECT_THAT(error({"--jonswap", "hs=1,tp=2", "--route", "fast"}), HasSubstr("response or direct"));
+  EXPECT_THAT(error({"--jonswap", "hs=1,tp=2", "--spectrum", "/nonexistent.csv"}),
+              HasSubstr("exactly one sea state"));
+  EXPECT_THAT(std::string(ParseRunRequest("abcdef01", Parse({"--speed-kn", "0", "--regular",
+                                                             "a=1,T=2", "--duration", "1"}))
+                              .status()
+                              .message()),
+              HasSubstr("--heading DEG is required"));
+}
+
+TEST(RunArgsTest, SpectrumTextWithHeaderCommentsAndSpaces) {
+  absl::StatusOr<v1::SpectrumTable> t = ParseSpectrumText(
+      "# my spectrum\nomega_rad_s,S_m2_s_rad\n0.3, 0\n\n0.6,1.5 # peak\r\n0.9\t0.2\n", "s.csv");
+  ASSERT_TRUE(t.ok()) << t.status();
+  ASSERT_EQ(t->omega_rad_s_size(), 3);
+  EXPECT_EQ(t->omega_rad_s(2), 0.9);
+  EXPECT_EQ(t->density_m2_s_rad(1), 1.5);
+  EXPECT_THAT(std::string(ParseSpectrumText("0.3,0\n0.6,x\n", "s.csv").status().message()),
+              StartsWith("s.csv:2: expected two finite numbers"));
+  EXPECT_THAT(std::string(ParseSpectrumText("0.3,0\n", "s.csv").status().message()),
+              HasSubstr("1 data rows, at least 2"));
+}
+
+TEST(RunArgsTest, ListRangesSingleValuesAndDates) {
+  absl::StatusOr<v1::ListRunsRequest> r = ParseListRunsRequest(
+      Parse({"--hull", "abcdef01", "--speed-kn", "20:30", "--heading", "180", "--hs", "3:",
+             "--tp", ":9", "--since", "2024-05-01", "--until", "2024-05-01", "--limit", "5"}));
+  ASSERT_TRUE(r.ok()) << r.status();
+  EXPECT_EQ(r->hull_id(), "abcdef01");
+  EXPECT_DOUBLE_EQ(r->speed_min_m_s(), 20 * kMetresPerSecondPerKnot);
+  EXPECT_DOUBLE_EQ(r->speed_max_m_s(), 30 * kMetresPerSecondPerKnot);
+  EXPECT_LT(r->heading_min_deg(), 180);
+  EXPECT_GT(r->heading_max_deg(), 180);
+  EXPECT_NEAR(r->heading_max_deg() - r->heading_min_deg(), 0, 1e-6);
+  EXPECT_EQ(r->hs_min_m(), 3);
+  EXPECT_FALSE(r->has_hs_max_m());
+  EXPECT_FALSE(r->has_tp_min_s());
+  EXPECT_EQ(r->tp_max_s(), 9);
+  EXPECT_EQ(r->created_after_unix_ms(), 1714521600000LL);  // 2024-05-01T00:00:00Z
+  EXPECT_EQ(r->created_before_unix_ms(), 1714521600000LL + 86400000LL - 1);
+  EXPECT_EQ(r->limit(), 5);
+  EXPECT_EQ(ParseDateMs("--since", "1970-01-02T00:00:01", false).value(), 86401000LL);
+  EXPECT_FALSE(ParseDateMs("--since", "yesterday", false).ok());
+  EXPECT_FALSE(ParseDateMs("--since", "2024-13-01", false).ok());
+  EXPECT_THAT(std::string(ParseListRunsRequest(Parse({"--hs", "a:b"})).status().message()),
+              HasSubstr("--hs = 'a:b': expected a number V or a range MIN:MAX"));
+  EXPECT_FALSE(ParseListRunsRequest(Parse({"--tp", ":"})).ok());
+}
+
+TEST(RunCsvTest, HeaderLinesThenTimeAndOneColumnPerChannel) {
+  v1::RunRecord r;
+  r.mutable_summary()->set_run_id(std::string(64, 'c'));
+  r.mutable_summary()->set_hull_id(std::string(64, 'h'));
+  r.mutable_summary()->set_hull_name("PHF");
+  r.mutable_summary()->set_speed_m_s(12.86111111111111);
+  r.mutable_summary()->set_heading_deg(180);
+  r.mutable_summary()->set_time_step_s(0.05);
+  r.mutable_summary()->set_steps(2);
+  r.mutable_summary()->set_duration_s(0.1);
+  v1::RunRequest* q = r.mutable_request();
+  q->mutable_sea()->mutable_jonswap()->set_hs_m(3.5);
+  q->mutable_sea()->mutable_jonswap()->set_tp_s(7.8);
+  q->mutable_sea()->set_seed(4);
+  q->mutable_tables()->set_memory_steps(100);
+  for (const char* n : {"wave", "heave"}) {
+    v1::Channel* c = r.add_channels();
+    c->set_name(n);
+    c->set_unit("m");
+  }
+  for (double v : {0.0, 0.0, 0.1, 0.01, -0.2, 0.02}) r.add_values(v);
+  const std::string csv = RunCsv(r);
+  for (const char* text : {"# hull: hhhh", "(PHF)", "25 kn", "heading: 180 deg", "JONSWAP Hs 3.5 m",
+                           "# seed: 4", "# dt: 0.05 s; steps: 2", "memory steps K: 100",
+                           "# units: time_s s, wave m, heave m"}) {
+    EXPECT_THAT(csv, HasSubstr(text));
+  }
+  EXPECT_THAT(csv, HasSubstr("\ntime_s,wave,heave\n0,0,0\n0.05,0.1,0.01\n0.1,-0.2,0.02\n"));
+}
+
+}  // namespace
+}  // namespace seaway::client

@@ -1,0 +1,194 @@
+// A RunRequest's validation and canonical key: defaults filled in, one key for one computation
+// however it is spelt, a different key for any change that changes the result, and the
+// little-endian value blob.
+#include "server/run_request.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "server/run_sea.h"
+#include "server/run_values_codec.h"
+
+namespace seaway::server {
+namespace {
+
+using ::testing::HasSubstr;
+
+const std::string kHull(64, 'a');
+
+v1::RunRequest Jonswap() {
+  v1::RunRequest q;
+  q.mutable_tables()->set_hull_id("aaaaaaaa");
+  q.mutable_tables()->set_speed_m_s(12.86);
+  q.set_heading_deg(180.0);
+  q.mutable_sea()->mutable_jonswap()->set_hs_m(3.5);
+  q.mutable_sea()->mutable_jonswap()->set_tp_s(7.8);
+  q.set_duration_s(1800.0);
+  return q;
+}
+
+std::string Key(const v1::RunRequest& q) {
+  absl::StatusOr<RunSpec> spec = ValidateRunRequest(q);
+  EXPECT_TRUE(spec.ok()) << spec.status();
+  return spec.ok() ? RunKeyText(*spec, kHull, 9.81, 1, 1) : "";
+}
+
+TEST(RunRequestTest, FillsTheDefaults) {
+  absl::StatusOr<RunSpec> s = ValidateRunRequest(Jonswap());
+  ASSERT_TRUE(s.ok()) << s.status();
+  EXPECT_EQ(s->tables.time_step_s, kDefaultTimeStep_s);
+  EXPECT_EQ(s->tables.memory_steps, kDefaultMemorySteps);
+  EXPECT_EQ(s->steps, 36000);
+  EXPECT_EQ(s->sea.gamma, kDefaultJonswapGamma);
+  EXPECT_EQ(s->sea.components, 200);
+  EXPECT_EQ(s->sea.seed, 1u);
+  EXPECT_EQ(s->free_modes, (std::array<bool, 6>{false, false, true, false, true, false}));
+  EXPECT_EQ(s->route, RunRoute::kResponse);
+  EXPECT_EQ(s->froude_krylov, motion::FroudeKrylovModel::kNonlinear);
+  EXPECT_EQ(s->ramp_s, kDefaultRamp_s);
+  EXPECT_EQ(s->transient_s, 0.0);
+  EXPECT_EQ(s->cross_flow_cd, 0.0);
+  EXPECT_EQ(s->sea.summary_hs_m, 3.5);
+  EXPECT_EQ(s->sea.summary_tp_s, 7.8);
+  const v1::RunRequest canonical = CanonicalRunRequest(*s, kHull);
+  EXPECT_EQ(canonical.tables().hull_id(), kHull);
+  EXPECT_EQ(canonical.sea().components(), 200);
+  EXPECT_EQ(canonical.free_modes_size(), 2);
+  // The canonical request validates to the same key.
+  EXPECT_EQ(Key(canonical), Key(Jonswap()));
+}
+
+TEST(RunRequestTest, OneKeyPerComputationAndAnotherForAnyChange) {
+  const std::string base = Key(Jonswap());
+  v1::RunRequest explicit_defaults = Jonswap();
+  explicit_defaults.mutable_tables()->set_time_step_s(0.05);
+  explicit_defaults.mutable_sea()->set_seed(1);
+  explicit_defaults.set_route(v1::DISTURBANCE_ROUTE_RESPONSE);
+  explicit_defaults.set_froude_krylov(v1::FROUDE_KRYLOV_NONLINEAR);
+  explicit_defaults.add_free_modes(v1::MODE_PITCH);
+  explicit_defaults.add_free_modes(v1::MODE_HEAVE);
+  explicit_defaults.set_ramp_s(10.0);
+  EXPECT_EQ(Key(explicit_defaults), base);
+
+  const std::vector<void (*)(v1::RunRequest&)> changes = {
+      [](v1::RunRequest& q) { q.set_heading_deg(150); },
+      [](v1::RunRequest& q) { q.mutable_tables()->set_speed_m_s(12.87); },
+      [](v1::RunRequest& q) { q.mutable_tables()->set_memory_steps(50); },
+      [](v1::RunRequest& q) { q.mutable_sea()->set_seed(2); },
+      [](v1::RunRequest& q) { q.mutable_sea()->set_components(100); },
+      [](v1::RunRequest& q) { q.mutable_sea()->mutable_jonswap()->set_gamma(1.0); },
+      [](v1::RunRequest& q) { q.set_duration_s(900); },
+      [](v1::RunRequest& q) { q.add_free_modes(v1::MODE_HEAVE); },
+      [](v1::RunRequest& q) { q.set_froude_krylov(v1::FROUDE_KRYLOV_LINEAR); },
+      [](v1::RunRequest& q) { q.set_route(v1::DISTURBANCE_ROUTE_DIRECT); },
+      [](v1::RunRequest& q) { q.set_transient_s(100); },
+      [](v1::RunRequest& q) { q.set_cross_flow_cd(0.5); },
+      [](v1::RunRequest& q) {
+        v1::OutputPoint* p = q.add_points();
+        p->set_name("bow");
+        p->mutable_position_m()->set_x(50);
+      },
+  };
+  for (std::size_t i = 0; i < changes.size(); ++i) {
+    v1::RunRequest q = Jonswap();
+    changes[i](q);
+    EXPECT_NE(Key(q), base) << "change " << i;
+  }
+  absl::StatusOr<RunSpec> s = ValidateRunRequest(Jonswap());
+  ASSERT_TRUE(s.ok());
+  EXPECT_NE(RunKeyText(*s, kHull, 9.81, 2, 1), base);  // run code version
+  EXPECT_NE(RunKeyText(*s, kHull, 9.81, 1, 2), base);  // table code version
+  EXPECT_EQ(RunId(base).size(), 64u);
+}
+
+TEST(RunRequestTest, RegularWaveIgnoresSeedAndComponents) {
+  v1::RunRequest a = Jonswap();
+  a.mutable_sea()->mutable_regular()->set_amplitude_m(1.0);
+  a.mutable_sea()->mutable_regular()->set_period_s(8.0);
+  v1::RunRequest b = a;
+  b.mutable_sea()->set_seed(99);
+  b.mutable_sea()->set_components(3);
+  EXPECT_EQ(Key(a), Key(b));
+  absl::StatusOr<RunSpec> s = ValidateRunRequest(a);
+  ASSERT_TRUE(s.ok());
+  EXPECT_EQ(s->sea.summary_hs_m, 2.0);  // wave height 2a
+  EXPECT_EQ(s->sea.summary_tp_s, 8.0);
+  EXPECT_FALSE(CanonicalRunRequest(*s, kHull).sea().has_seed());
+  absl::StatusOr<std::vector<waves::WaveComponent>> c = RunWaveComponents(*s);
+  ASSERT_TRUE(c.ok()) << c.status();
+  ASSERT_EQ(c->size(), 1u);
+  EXPECT_EQ((*c)[0].amplitude_m, 1.0);
+  EXPECT_EQ((*c)[0].heading_deg, 180.0);
+}
+
+TEST(RunRequestTest, SeededSpectrumGivesTheSameComponentsEveryTime) {
+  v1::RunRequest q = Jonswap();
+  q.mutable_sea()->set_components(50);
+  absl::StatusOr<RunSpec> s = ValidateRunRequest(q);
+  ASSERT_TRUE(s.ok());
+  auto a = RunWaveComponents(*s), b = RunWaveComponents(*s);
+  ASSERT_TRUE(a.ok() && b.ok());
+  ASSERT_EQ(a->size(), 50u);
+  for (std::size_t i = 0; i < a->size(); ++i) EXPECT_EQ((*a)[i].phase_rad, (*b)[i].phase_rad);
+}
+
+TEST(RunRequestTest, TableSpectrumIsCheckedRowByRowAndSummarised) {
+  v1::RunRequest q = Jonswap();
+  v1::SpectrumTable* t = q.mutable_sea()->mutable_table();
+  for (double w : {0.5, 1.0, 1.5}) t->add_omega_rad_s(w);
+  for (double s : {0.0, 1.0, 0.0}) t->add_density_m2_s_rad(s);
+  absl::StatusOr<RunSpec> s = ValidateRunRequest(q);
+  ASSERT_TRUE(s.ok()) << s.status();
+  EXPECT_NEAR(s->sea.summary_hs_m, 4.0 * std::sqrt(0.5), 1e-12);  // m0 = trapezoid = 0.5
+  EXPECT_NEAR(s->sea.summary_tp_s, 2.0 * 3.14159265358979 / 1.0, 1e-9);
+  t->set_omega_rad_s(2, 0.7);  // not increasing
+  EXPECT_EQ(ValidateRunRequest(q).status().code(), absl::StatusCode::kInvalidArgument);
+  t->add_omega_rad_s(3.0);
+  EXPECT_THAT(std::string(ValidateRunRequest(q).status().message()),
+              HasSubstr("4 omega_rad_s values but 3 density_m2_s_rad values"));
+}
+
+TEST(RunRequestTest, ErrorsNameTheFieldValueAndRange) {
+  v1::RunRequest q = Jonswap();
+  q.mutable_sea()->mutable_regular()->set_period_s(0.0);
+  EXPECT_THAT(std::string(ValidateRunRequest(q).status().message()),
+              HasSubstr("sea.regular.period_s = 0: allowed finite in (0, 1000] s"));
+  q = Jonswap();
+  q.add_free_modes(static_cast<v1::Mode>(9));
+  EXPECT_THAT(std::string(ValidateRunRequest(q).status().message()),
+              HasSubstr("free_modes[0] = 9: allowed"));
+  q = Jonswap();
+  for (int i = 0; i < 33; ++i) q.add_points()->set_name("p" + std::to_string(i));
+  EXPECT_THAT(std::string(ValidateRunRequest(q).status().message()),
+              HasSubstr("points: 33 given, allowed at most 32"));
+  q = Jonswap();
+  q.add_points()->set_name("bow");
+  q.mutable_points(0)->mutable_position_m()->set_z(1e9);
+  EXPECT_THAT(std::string(ValidateRunRequest(q).status().message()),
+              HasSubstr("points[0].position_m.z = 1e+09"));
+  q = Jonswap();
+  q.set_duration_s(86400);
+  q.mutable_tables()->set_time_step_s(0.01);
+  EXPECT_THAT(std::string(ValidateRunRequest(q).status().message()),
+              HasSubstr("8640000 steps: allowed 2..1000000"));
+}
+
+TEST(RunValuesCodecTest, LittleEndianRoundTrip) {
+  Eigen::MatrixXd v(2, 3);
+  v << 1.0, -2.5, 3e300, 0.0, -0.0, 1e-310;
+  const std::string bytes = EncodeRunValues(v);
+  ASSERT_EQ(bytes.size(), 48u);
+  // 1.0 = 0x3ff0000000000000, least significant byte first.
+  EXPECT_EQ(bytes.substr(0, 8), std::string("\0\0\0\0\0\0\xf0\x3f", 8));
+  absl::StatusOr<Eigen::MatrixXd> back = DecodeRunValues(bytes, 2, 3);
+  ASSERT_TRUE(back.ok());
+  for (int i = 0; i < 6; ++i) {
+    EXPECT_EQ(std::memcmp(&(*back)(i / 3, i % 3), &v(i / 3, i % 3), 8), 0);
+  }
+  EXPECT_EQ(DecodeRunValues(bytes, 3, 3).status().code(), absl::StatusCode::kDataLoss);
+}
+
+}  // namespace
+}  // namespace seaway::server
