@@ -1,0 +1,187 @@
+#include "core/motion/calm_water.h"
+
+#include <chrono>
+#include <cmath>
+#include <optional>
+
+#include <Eigen/LU>
+
+#include "absl/strings/str_format.h"
+#include "core/bem/hydrodynamic_coefficients.h"
+#include "core/bem/influence_tables.h"
+#include "core/bem/radiation_impulse.h"
+#include "core/bem/response_transform.h"
+#include "core/mesh/clip.h"
+
+namespace seaway::motion {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+// Heave force and pitch moment (about the body origin at (0, 0, heave)) of the steady linear
+// disturbance pressure at speed u on `wetted` (earth-aligned frame).
+absl::StatusOr<Eigen::Vector2d> SteadyForce(const mesh::PanelMesh& wetted, const mesh::Attitude& att,
+                                            double u, const CalmWaterOptions& o) {
+  if (u == 0.0) return Eigen::Vector2d::Zero();
+  bem::InfluenceTableOptions to;
+  to.speed_m_s = u;
+  to.time_step_s = o.time_step_s;
+  to.lags = o.memory_steps;
+  to.gravity_m_s2 = o.gravity_m_s2;
+  to.water_density_kg_m3 = o.density_kg_m3;
+  to.threads = o.threads;
+  absl::StatusOr<bem::InfluenceTables> t = bem::InfluenceTables::Build(wetted, to);
+  if (!t.ok()) return t.status();
+  absl::StatusOr<bem::RadiationImpulseResponse> r = bem::ComputeRadiationImpulseResponse(*t);
+  if (!r.ok()) return r.status();
+  const bem::ResponseTransform record(r->steps, r->time_step_s, bem::kDefaultTaperFraction);
+  const int n = t->stored_panels();
+  // Surge (mode 0) is in the symmetric class.
+  const Eigen::VectorXd vx_sigma = t->rankine().velocity_x(bem::SymmetryClass::kSymmetric) * r->sigma_inf.col(0);
+  const Eigen::VectorXd memory = r->panel_b[0] * record.weights();
+  const Eigen::VectorXd pressure = -o.density_kg_m3 * u * (-u * vx_sigma + memory);  // Pa
+  const double halves = t->y_symmetric() ? 2.0 : 1.0;
+  Eigen::Vector2d f = Eigen::Vector2d::Zero();
+  for (int i = 0; i < n; ++i) {
+    const mesh::PanelGeometry& g = wetted.geometry()[static_cast<std::size_t>(i)];
+    const Eigen::Vector3d df = -pressure(i) * g.area * g.normal;
+    const Eigen::Vector3d arm = g.centroid - Eigen::Vector3d(0.0, 0.0, att.heave_m);
+    f(0) += halves * df.z();
+    f(1) += halves * (arm.z() * df.x() - arm.x() * df.z());
+  }
+  return f;
+}
+
+struct Statics {
+  Eigen::Vector2d imbalance;  // heave N, pitch N m about the body origin, without the dynamics
+  Eigen::Matrix2d stiffness;  // d(-imbalance)/d(heave, trim)
+};
+
+absl::StatusOr<Statics> Hydrostatic(const mesh::PanelMesh& wetted, const mesh::Attitude& att,
+                                    const mesh::MassProperties& mass, const CalmWaterOptions& o) {
+  mesh::HydrostaticsOptions ho;
+  ho.water_density_kg_m3 = o.density_kg_m3;
+  ho.gravity_m_s2 = o.gravity_m_s2;
+  mesh::MassProperties me = mass;
+  me.centre_of_gravity_m = mesh::BodyToEarth(att, mass.centre_of_gravity_m);
+  absl::StatusOr<mesh::Hydrostatics> h = mesh::ComputeHydrostatics(wetted, ho, me);
+  if (!h.ok()) return h.status();
+  const double rg = o.density_kg_m3 * o.gravity_m_s2;
+  const double buoyancy = rg * h->volume_m3, weight = mass.mass_kg * o.gravity_m_s2;
+  const Eigen::Vector3d b = h->centre_of_buoyancy_m;
+  const Eigen::Vector3d g = me.centre_of_gravity_m;
+  Statics s;
+  s.imbalance(0) = buoyancy - weight;
+  s.imbalance(1) = -b.x() * buoyancy + g.x() * weight;  // about (0, 0, heave): z arms carry no F_x
+  s.stiffness << h->restoring(2, 2), h->restoring(2, 4), h->restoring(4, 2), h->restoring(4, 4);
+  return s;
+}
+
+// Newton iteration on (heave, trim) with the hydrostatic stiffness; dynamic = false for rest.
+absl::Status Iterate(const mesh::PanelMesh& surface, const mesh::MassProperties& mass, double u,
+                     const CalmWaterOptions& o, double heave_tol, mesh::Attitude* att,
+                     std::vector<CalmWaterIteration>* log, const CalmWaterProgress& progress,
+                     bool* converged) {
+  *converged = false;
+  for (int it = 0; it < o.max_iterations; ++it) {
+    absl::StatusOr<mesh::PanelMesh> wetted = mesh::ClipAtWaterplane(surface, *att);
+    if (!wetted.ok()) return wetted.status();
+    absl::StatusOr<Statics> st = Hydrostatic(*wetted, *att, mass, o);
+    if (!st.ok()) return st.status();
+    absl::StatusOr<Eigen::Vector2d> dyn = SteadyForce(*wetted, *att, u, o);
+    if (!dyn.ok()) return dyn.status();
+    CalmWaterIteration rec;
+    rec.attitude = *att;
+    rec.steady_force = *dyn;
+    rec.imbalance = st->imbalance + *dyn;
+    if (log != nullptr) log->push_back(rec);
+    if (progress) progress(it, rec);
+    const Eigen::Vector2d step = st->stiffness.partialPivLu().solve(rec.imbalance);
+    if (!step.allFinite()) {
+      return absl::FailedPreconditionError(absl::StrFormat(
+          "calm water at U = %g m/s: singular hydrostatic stiffness at heave %g m, trim %g rad", u,
+          att->heave_m, att->trim_rad));
+    }
+    att->heave_m += step(0);
+    att->trim_rad += step(1);
+    if (std::abs(step(0)) < heave_tol && std::abs(step(1)) < o.trim_tolerance_rad) {
+      *converged = true;
+      return absl::OkStatus();
+    }
+  }
+  return absl::OkStatus();
+}
+
+}  // namespace
+
+absl::Status CalmWaterOptions::Validate() const {
+  if (!(time_step_s > 0.0 && time_step_s <= 100.0)) {
+    return absl::InvalidArgumentError(absl::StrFormat("time_step_s = %g is outside (0, 100] s", time_step_s));
+  }
+  if (memory_steps < 1 || memory_steps > 100000) {
+    return absl::InvalidArgumentError(absl::StrFormat("memory_steps = %d is outside [1, 100000]", memory_steps));
+  }
+  if (!(gravity_m_s2 > 0.0 && gravity_m_s2 <= 100.0)) {
+    return absl::InvalidArgumentError(absl::StrFormat("gravity_m_s2 = %g is outside (0, 100]", gravity_m_s2));
+  }
+  if (!(density_kg_m3 > 0.0 && density_kg_m3 <= 1e5)) {
+    return absl::InvalidArgumentError(absl::StrFormat("density_kg_m3 = %g is outside (0, 1e5]", density_kg_m3));
+  }
+  if (max_iterations < 1 || max_iterations > 100) {
+    return absl::InvalidArgumentError(absl::StrFormat("max_iterations = %d is outside [1, 100]", max_iterations));
+  }
+  if (!(heave_tolerance_m >= 0.0 && std::isfinite(heave_tolerance_m))) {
+    return absl::InvalidArgumentError(absl::StrFormat("heave_tolerance_m = %g must be finite and >= 0", heave_tolerance_m));
+  }
+  if (!(trim_tolerance_rad > 0.0 && trim_tolerance_rad <= 0.1)) {
+    return absl::InvalidArgumentError(absl::StrFormat("trim_tolerance_rad = %g is outside (0, 0.1]", trim_tolerance_rad));
+  }
+  if (threads < 0) return absl::InvalidArgumentError(absl::StrFormat("threads = %d must be >= 0", threads));
+  return absl::OkStatus();
+}
+
+absl::StatusOr<CalmWaterResult> SolveCalmWaterAttitude(const mesh::PanelMesh& surface,
+                                                       const mesh::MassProperties& mass,
+                                                       double speed_m_s, const CalmWaterOptions& options,
+                                                       const CalmWaterProgress& progress) {
+  if (absl::Status s = options.Validate(); !s.ok()) return s;
+  if (!(speed_m_s >= 0.0 && speed_m_s <= 100.0)) {
+    return absl::InvalidArgumentError(absl::StrFormat("speed_m_s = %g is outside [0, 100] m/s", speed_m_s));
+  }
+  if (absl::Status s = mass.Validate(); !s.ok()) return s;
+  if (!(mass.mass_kg > 0.0)) return absl::InvalidArgumentError("mass_kg must be > 0 for a calm-water attitude");
+  const auto start = std::chrono::steady_clock::now();
+  double xmin = 1e300, xmax = -1e300;
+  for (const auto& v : surface.vertices()) xmin = std::min(xmin, v.x()), xmax = std::max(xmax, v.x());
+  const double heave_tol = options.heave_tolerance_m > 0.0 ? options.heave_tolerance_m : 1e-4 * (xmax - xmin);
+  CalmWaterResult out;
+  out.speed_m_s = speed_m_s;
+  bool converged = false;
+  absl::Status s = Iterate(surface, mass, 0.0, options, heave_tol, &out.rest, nullptr, nullptr, &converged);
+  if (!s.ok()) return s;
+  if (!converged) {
+    return absl::FailedPreconditionError(absl::StrFormat(
+        "calm water: the equilibrium at rest did not converge in %d iterations (heave %g m, trim %g rad)",
+        options.max_iterations, out.rest.heave_m, out.rest.trim_rad));
+  }
+  out.running = out.rest;
+  if (speed_m_s > 0.0) {
+    s = Iterate(surface, mass, speed_m_s, options, heave_tol, &out.running, &out.iterations, progress, &converged);
+    if (!s.ok()) return s;
+  }
+  out.converged = converged;
+  if (!converged) {
+    const Eigen::Vector2d last = out.iterations.back().imbalance;
+    return absl::FailedPreconditionError(absl::StrFormat(
+        "calm water at U = %g m/s did not converge in %d iterations: heave %g m, trim %g rad, "
+        "imbalance %g N, %g N m", speed_m_s, options.max_iterations, out.running.heave_m,
+        out.running.trim_rad, last(0), last(1)));
+  }
+  out.trim_deg = (out.running.trim_rad - out.rest.trim_rad) * 180.0 / kPi;
+  out.rise_of_cog_m = mesh::BodyToEarth(out.running, mass.centre_of_gravity_m).z() -
+                      mesh::BodyToEarth(out.rest, mass.centre_of_gravity_m).z();
+  out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return out;
+}
+
+}  // namespace seaway::motion

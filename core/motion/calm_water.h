@@ -1,0 +1,77 @@
+#pragma once
+// Calm-water running attitude (dynamic sinkage and trim) at forward speed U: the paper's
+// iteration (formulation section 6): at the current attitude, clip the hull, build its influence
+// tables, compute the steady disturbance of the uniform stream and its pressure force, and move
+// the hull to where that force, the hydrostatic force and the weight balance in heave and pitch;
+// repeat with the new wetted mesh until the change is below a tolerance.
+//
+// The steady disturbance is the large-time step response of the surge velocity problem (body
+// condition d phi/dn = U n_1 from t = 0, bem/radiation_impulse.h): the linear pressure
+//   p_i = -rho (d/dt - U d/dx) phi_i = -rho U [ -U (V sigma_inf)_i + int_0^T taper b_i dt ]
+// per panel (V the Rankine x-velocity, b the memory part's pressure rate of the surge impulse
+// response; the record's P s term decays). Only the linear Bernoulli term: the quadratic
+// -(1/2) rho |grad phi|^2 needs the full panel velocity, which the solver does not provide yet.
+// The record's taper (bem::kDefaultTaperFraction over K dt) averages the oscillating 1/t tail of
+// the forward-speed memory.
+//
+// Frames: the hull surface in the body frame (ship axes, origin on the calm waterplane at rest,
+// x forward, z up); attitudes as mesh/attitude.h (heave of the origin up, trim positive bow
+// down); forces and moments about the body origin's current position, earth-aligned axes.
+// Reported as the issue asks: trim in degrees positive BOW DOWN, rise of the centre of gravity
+// (m, positive up) relative to the equilibrium at rest (U = 0, same mass properties).
+
+#include <functional>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "absl/status/statusor.h"
+#include "core/mesh/attitude.h"
+#include "core/mesh/hydrostatics.h"
+#include "core/mesh/panel_mesh.h"
+
+namespace seaway::motion {
+
+struct CalmWaterOptions {
+  double time_step_s = 0.05;        // of the tables, (0, 100] s
+  int memory_steps = 100;           // K, [1, 100000]
+  double gravity_m_s2 = 9.81;
+  double density_kg_m3 = 1025.0;
+  int max_iterations = 10;          // [1, 100]
+  double heave_tolerance_m = 0.0;   // 0 = 1e-4 of the hull's length
+  double trim_tolerance_rad = 1e-4;
+  int threads = 0;                  // table build threads, 0 = all
+  absl::Status Validate() const;
+};
+
+struct CalmWaterIteration {
+  mesh::Attitude attitude;                                       // where the tables were built
+  Eigen::Vector2d steady_force = Eigen::Vector2d::Zero();        // heave N, pitch N m (dynamic)
+  Eigen::Vector2d imbalance = Eigen::Vector2d::Zero();           // total heave N, pitch N m
+};
+
+struct CalmWaterResult {
+  double speed_m_s = 0.0;
+  mesh::Attitude rest;       // hydrostatic equilibrium at U = 0
+  mesh::Attitude running;    // at U
+  double trim_deg = 0.0;     // running trim minus trim at rest, degrees, positive bow down
+  double rise_of_cog_m = 0.0;  // z of G running minus at rest, m, positive up
+  bool converged = false;
+  std::vector<CalmWaterIteration> iterations;
+  double seconds = 0.0;
+};
+
+using CalmWaterProgress = std::function<void(int iteration, const CalmWaterIteration&)>;
+
+// surface: the whole hull up to the deck (body frame; a y-symmetric half allowed). mass: the
+// hull's mass and centre of gravity (radii of gyration unused). InvalidArgument for bad
+// options or speed (finite, in [0, 100] m/s); the clip, table and radiation errors otherwise;
+// FailedPrecondition when the iteration does not converge within max_iterations (the last
+// attitude and its imbalance named).
+absl::StatusOr<CalmWaterResult> SolveCalmWaterAttitude(const mesh::PanelMesh& surface,
+                                                       const mesh::MassProperties& mass,
+                                                       double speed_m_s,
+                                                       const CalmWaterOptions& options,
+                                                       const CalmWaterProgress& progress = nullptr);
+
+}  // namespace seaway::motion

@@ -1,0 +1,106 @@
+// Calm-water sinkage and trim of the classic Wigley hull against Insel (1990), model C2
+// (tests/data/reference/insel1990_wigley_C2_free_sinkage_trim.csv: L = 1.8 m, B = 0.18 m,
+// T = 0.1125 m, free to heave and pitch; digitized markers). The paper's iteration
+// (core/motion/calm_water.h): tables at the current attitude, the steady disturbance's linear
+// pressure, a Newton step on heave and trim with the hydrostatic stiffness, remesh, repeat.
+//
+// Mesh and settings: `wigley:model=classic,length=1.8,panels=200` (100 stored panels), dt 0.05 s,
+// K = 100, fresh water, mass = displacement, G at midship on the waterline (not given by the
+// source; the hull is fore-aft symmetric).
+//
+// Measured (this configuration), sinkage/T and trim (deg, bow UP as Insel), against the mean of
+// Insel's markers within +-0.02 of Fn:
+//   Fn 0.30: 0.0350 / 0.13   (Insel 0.0384 / -0.02; sinkage -8.9%)
+//   Fn 0.40: 0.0717 / 0.79   (Insel 0.0735 / 0.69;  -2.5%)
+//   Fn 0.50: 0.0910 / 2.10   (Insel 0.0883 / 2.23;  +3.0%)
+// (and, not tested, Fn 0.25 / 0.35 / 0.45: 0.0243 / 0.0490 / 0.0895 and 0.03 / 0.23 / 1.60 deg).
+// Bounds: sinkage within 20% of Insel's mean (the replicates scatter by up to +-10%, e.g.
+// 0.043 / 0.052 at Fn 0.327, and the quadratic Bernoulli term is not modelled), trim within
+// 0.35 deg (about 5 x the 0.05 deg quoted accuracy plus the scatter near the Fn 0.38 rise);
+// and the trend: sinkage and bow-up trim grow with Fn over 0.3 .. 0.5.
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "absl/strings/numbers.h"
+#include "absl/strings/str_split.h"
+#include "absl/strings/strip.h"
+#include "core/mesh/clip.h"
+#include "core/mesh/hydrostatics.h"
+#include "core/mesh/parametric/builtin_hull.h"
+#include "core/motion/calm_water.h"
+#include "tests/support/test_data.h"
+
+namespace seaway::motion {
+namespace {
+
+constexpr double kG = 9.81;
+constexpr double kRho = 1000.0;
+constexpr double kL = 1.8;
+constexpr double kDraught = 0.1125;
+constexpr double kSinkageRelativeBound = 0.20;
+constexpr double kTrimBoundDeg = 0.35;
+
+// Mean of Insel's markers of `observable` within +-0.02 of fn.
+double InselMean(const std::string& observable, double fn) {
+  const std::string text = test_support::ReadTestDataFile("reference/insel1990_wigley_C2_free_sinkage_trim.csv");
+  double sum = 0.0;
+  int count = 0;
+  bool header = true;
+  for (absl::string_view line : absl::StrSplit(text, '\n')) {
+    line = absl::StripAsciiWhitespace(line);
+    if (line.empty() || line[0] == '#') continue;
+    if (header) {
+      header = false;
+      continue;
+    }
+    const std::vector<absl::string_view> f = absl::StrSplit(line, ',');
+    if (f.size() < 4 || f[0] != observable) continue;
+    double x = 0.0, v = 0.0;
+    if (!absl::SimpleAtod(f[2], &x) || !absl::SimpleAtod(f[3], &v)) continue;
+    if (std::abs(x - fn) <= 0.02) sum += v, ++count;
+  }
+  EXPECT_GT(count, 0) << observable << " near Fn " << fn;
+  return count > 0 ? sum / count : NAN;
+}
+
+TEST(WigleyCalmWaterTest, SinkageAndTrimAgainstInsel) {
+  absl::StatusOr<mesh::BuiltinHull> hull = mesh::MakeBuiltinHull("wigley:model=classic,length=1.8,panels=200");
+  ASSERT_TRUE(hull.ok()) << hull.status();
+  absl::StatusOr<mesh::PanelMesh> wetted = mesh::ClipAtWaterplane(hull->surface, mesh::Attitude{});
+  ASSERT_TRUE(wetted.ok()) << wetted.status();
+  mesh::HydrostaticsOptions ho;
+  ho.water_density_kg_m3 = kRho;
+  ho.gravity_m_s2 = kG;
+  absl::StatusOr<mesh::Hydrostatics> hs = mesh::ComputeHydrostatics(*wetted, ho, std::nullopt);
+  ASSERT_TRUE(hs.ok()) << hs.status();
+  mesh::MassProperties mp;
+  mp.mass_kg = hs->displacement_kg;
+  mp.centre_of_gravity_m = Eigen::Vector3d(hs->centre_of_buoyancy_m.x(), 0.0, 0.0);
+  CalmWaterOptions o;
+  o.density_kg_m3 = kRho;
+  o.gravity_m_s2 = kG;
+  double last_sinkage = -1.0, last_trim = -1e9;
+  for (const double fn : {0.3, 0.4, 0.5}) {
+    absl::StatusOr<CalmWaterResult> r = SolveCalmWaterAttitude(hull->surface, mp, fn * std::sqrt(kG * kL), o);
+    ASSERT_TRUE(r.ok()) << r.status();
+    const double sinkage = -r->rise_of_cog_m / kDraught;  // Insel: positive down
+    const double trim_up = -r->trim_deg;                  // Insel: positive bow up
+    const double insel_s = InselMean("sinkage_over_draught", fn), insel_t = InselMean("trim", fn);
+    std::printf("  Fn %.2f: sinkage/T %.4f (Insel %.4f, %+.1f%%), trim %.2f deg bow up (Insel %.2f), %zu iterations, %.1f s\n",
+                fn, sinkage, insel_s, 100 * (sinkage / insel_s - 1), trim_up, insel_t, r->iterations.size(), r->seconds);
+    EXPECT_LT(std::abs(sinkage / insel_s - 1.0), kSinkageRelativeBound) << "Fn " << fn;
+    EXPECT_LT(std::abs(trim_up - insel_t), kTrimBoundDeg) << "Fn " << fn;
+    EXPECT_GT(sinkage, last_sinkage) << "sinkage must grow with Fn";
+    EXPECT_GT(trim_up, last_trim) << "bow-up trim must grow with Fn";
+    last_sinkage = sinkage;
+    last_trim = trim_up;
+  }
+}
+
+}  // namespace
+}  // namespace seaway::motion
