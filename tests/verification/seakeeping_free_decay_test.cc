@@ -28,19 +28,13 @@
 
 #include <gtest/gtest.h>
 
-#include "core/bem/influence_tables.h"
-#include "core/mesh/clip.h"
-#include "core/mesh/hydrostatics.h"
-#include "core/mesh/parametric/builtin_hull.h"
 #include "core/motion/seakeeping_model.h"
 #include "core/motion/seakeeping_run.h"
+#include "tests/support/wigley_seakeeping_case.h"
 
 namespace seaway::motion {
 namespace {
 
-constexpr double kG = 9.81;
-constexpr double kRho = 1000.0;
-constexpr double kL = 3.0;
 constexpr int kRefine = 10;  // reference steps per run step
 // The 1% on the natural period and on the decay (ratio of successive extremes).
 constexpr double kBound = 0.01;
@@ -157,32 +151,9 @@ Decay Measure(const std::vector<double>& t, const std::vector<double>& x) {
 }
 
 TEST(SeakeepingFreeDecayTest, HeaveAndPitchAgreeWithAnIndependentCumminsIntegration) {
-  absl::StatusOr<mesh::BuiltinHull> hull = mesh::MakeBuiltinHull("wigley:model=III,panels=400");
-  ASSERT_TRUE(hull.ok()) << hull.status();
-  absl::StatusOr<mesh::PanelMesh> wetted = mesh::ClipAtWaterplane(hull->surface, mesh::Attitude{});
-  ASSERT_TRUE(wetted.ok()) << wetted.status();
-  bem::InfluenceTableOptions o;
-  o.speed_m_s = 0.3 * std::sqrt(kG * kL);
-  o.time_step_s = 0.05;
-  o.lags = 100;
-  o.water_density_kg_m3 = kRho;
-  o.gravity_m_s2 = kG;
-  absl::StatusOr<bem::InfluenceTables> tables = bem::InfluenceTables::Build(*wetted, o);
-  ASSERT_TRUE(tables.ok()) << tables.status();
-  mesh::HydrostaticsOptions ho;
-  ho.water_density_kg_m3 = kRho;
-  ho.gravity_m_s2 = kG;
-  absl::StatusOr<mesh::Hydrostatics> free = mesh::ComputeHydrostatics(*wetted, ho, std::nullopt);
-  ASSERT_TRUE(free.ok()) << free.status();
-  mesh::MassProperties mp;
-  mp.mass_kg = free->displacement_kg;
-  mp.centre_of_gravity_m = Eigen::Vector3d(free->centre_of_buoyancy_m.x(), 0.0, 0.0);
-  mp.radii_of_gyration_m = Eigen::Vector3d(0.0, 0.75, 0.75);
-  absl::StatusOr<mesh::Hydrostatics> hs = mesh::ComputeHydrostatics(*wetted, ho, mp);
-  ASSERT_TRUE(hs.ok()) << hs.status();
-  absl::StatusOr<std::shared_ptr<const SeakeepingModel>> model =
-      SeakeepingModel::Create(*tables, hull->surface, *hs);
-  ASSERT_TRUE(model.ok()) << model.status();
+  const test_support::WigleySeakeepingCase wigley = test_support::MakeWigleySeakeepingCase(0.3);
+  ASSERT_TRUE(wigley.ok());
+  const SeakeepingModel& model = *wigley.model;
 
   for (const int mode : {2, 4}) {
     RunSettings s;
@@ -190,9 +161,9 @@ TEST(SeakeepingFreeDecayTest, HeaveAndPitchAgreeWithAnIndependentCumminsIntegrat
     s.ramp_s = 0.0;
     s.froude_krylov = FroudeKrylovModel::kLinear;
     s.initial_displacement[static_cast<std::size_t>(mode)] = mode == 2 ? 0.01 : 0.01;
-    absl::StatusOr<RunResult> r = RunSeakeeping(**model, {}, s, nullptr);
+    absl::StatusOr<RunResult> r = RunSeakeeping(model, {}, s, nullptr);
     ASSERT_TRUE(r.ok()) << r.status();
-    const Series ref = Reference(**model, s.initial_displacement, s.duration_s);
+    const Series ref = Reference(model, s.initial_displacement, s.duration_s);
     ASSERT_EQ(static_cast<int>(ref.t.size()), r->steps + 1);
     std::vector<double> t(ref.t.size()), run_x(ref.t.size());
     int col = -1;

@@ -19,21 +19,15 @@
 
 #include "core/analysis/kolmogorov_smirnov.h"
 #include "core/analysis/peaks.h"
-#include "core/bem/influence_tables.h"
-#include "core/mesh/clip.h"
-#include "core/mesh/hydrostatics.h"
-#include "core/mesh/parametric/builtin_hull.h"
 #include "core/motion/seakeeping_model.h"
 #include "core/motion/seakeeping_run.h"
+#include "tests/support/wigley_seakeeping_case.h"
 #include "core/waves/discretisation.h"
 #include "core/waves/spectrum.h"
 
 namespace seaway::motion {
 namespace {
 
-constexpr double kG = 9.81;
-constexpr double kRho = 1000.0;
-constexpr double kL = 3.0;
 constexpr double kSignificance = 0.05;
 
 std::vector<double> EveryThird(const std::vector<analysis::Peak>& peaks) {
@@ -43,32 +37,9 @@ std::vector<double> EveryThird(const std::vector<analysis::Peak>& peaks) {
 }
 
 TEST(SeakeepingRayleighPeaksTest, LinearRunPeaksAreRayleigh) {
-  absl::StatusOr<mesh::BuiltinHull> hull = mesh::MakeBuiltinHull("wigley:model=III,panels=400");
-  ASSERT_TRUE(hull.ok()) << hull.status();
-  absl::StatusOr<mesh::PanelMesh> wetted = mesh::ClipAtWaterplane(hull->surface, mesh::Attitude{});
-  ASSERT_TRUE(wetted.ok()) << wetted.status();
-  bem::InfluenceTableOptions o;
-  o.speed_m_s = 0.3 * std::sqrt(kG * kL);
-  o.time_step_s = 0.05;
-  o.lags = 100;
-  o.water_density_kg_m3 = kRho;
-  o.gravity_m_s2 = kG;
-  absl::StatusOr<bem::InfluenceTables> tables = bem::InfluenceTables::Build(*wetted, o);
-  ASSERT_TRUE(tables.ok()) << tables.status();
-  mesh::HydrostaticsOptions ho;
-  ho.water_density_kg_m3 = kRho;
-  ho.gravity_m_s2 = kG;
-  absl::StatusOr<mesh::Hydrostatics> free = mesh::ComputeHydrostatics(*wetted, ho, std::nullopt);
-  ASSERT_TRUE(free.ok()) << free.status();
-  mesh::MassProperties mp;
-  mp.mass_kg = free->displacement_kg;
-  mp.centre_of_gravity_m = Eigen::Vector3d(free->centre_of_buoyancy_m.x(), 0.0, 0.0);
-  mp.radii_of_gyration_m = Eigen::Vector3d(0.0, 0.75, 0.75);
-  absl::StatusOr<mesh::Hydrostatics> hs = mesh::ComputeHydrostatics(*wetted, ho, mp);
-  ASSERT_TRUE(hs.ok()) << hs.status();
-  absl::StatusOr<std::shared_ptr<const SeakeepingModel>> model =
-      SeakeepingModel::Create(*tables, hull->surface, *hs);
-  ASSERT_TRUE(model.ok()) << model.status();
+  const test_support::WigleySeakeepingCase wigley = test_support::MakeWigleySeakeepingCase(0.3);
+  ASSERT_TRUE(wigley.ok());
+  const SeakeepingModel& model = *wigley.model;
 
   absl::StatusOr<waves::Spectrum> spectrum = waves::Spectrum::Jonswap(0.04, 1.55, 3.3);
   ASSERT_TRUE(spectrum.ok()) << spectrum.status();
@@ -85,7 +56,7 @@ TEST(SeakeepingRayleighPeaksTest, LinearRunPeaksAreRayleigh) {
   s.ramp_s = 10.0;
   s.transient_s = 30.0;
   s.froude_krylov = FroudeKrylovModel::kLinear;
-  absl::StatusOr<RunResult> r = RunSeakeeping(**model, sea->components, s, nullptr);
+  absl::StatusOr<RunResult> r = RunSeakeeping(model, sea->components, s, nullptr);
   ASSERT_TRUE(r.ok()) << r.status();
   std::printf("1800 s run, %d steps: %.2f s wall (%.1f us per step)\n", r->steps, r->seconds,
               1e6 * r->seconds / r->steps);

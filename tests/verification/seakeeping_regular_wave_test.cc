@@ -29,12 +29,10 @@
 #include "core/bem/radiation_impulse.h"
 #include "core/bem/rigid_body.h"
 #include "core/bem/wave_excitation.h"
-#include "core/mesh/clip.h"
-#include "core/mesh/hydrostatics.h"
-#include "core/mesh/parametric/builtin_hull.h"
 #include "core/motion/seakeeping_model.h"
 #include "core/motion/seakeeping_run.h"
 #include "core/waves/wave_component.h"
+#include "tests/support/wigley_seakeeping_case.h"
 
 namespace seaway::motion {
 namespace {
@@ -42,8 +40,7 @@ namespace {
 using cd = std::complex<double>;
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kG = 9.81;
-constexpr double kRho = 1000.0;
-constexpr double kL = 3.0;
+constexpr double kL = test_support::kWigleyLength_m;
 constexpr double kAmplitude = 0.005;
 
 // Measured (40 s and 70 s runs gave the same figures to 4 digits: the fit sees the steady state):
@@ -91,49 +88,29 @@ int Column(const RunResult& r, const std::string& name) {
 }
 
 TEST(SeakeepingRegularWaveTest, SteadyStateMatchesFrequencyDomainRao) {
-  absl::StatusOr<mesh::BuiltinHull> hull = mesh::MakeBuiltinHull("wigley:model=III,panels=400");
-  ASSERT_TRUE(hull.ok()) << hull.status();
-  absl::StatusOr<mesh::PanelMesh> wetted = mesh::ClipAtWaterplane(hull->surface, mesh::Attitude{});
-  ASSERT_TRUE(wetted.ok()) << wetted.status();
-  bem::InfluenceTableOptions o;
-  o.speed_m_s = 0.3 * std::sqrt(kG * kL);
-  o.time_step_s = 0.05;
-  o.lags = 100;
-  o.water_density_kg_m3 = kRho;
-  o.gravity_m_s2 = kG;
-  absl::StatusOr<bem::InfluenceTables> tables = bem::InfluenceTables::Build(*wetted, o);
-  ASSERT_TRUE(tables.ok()) << tables.status();
-  mesh::HydrostaticsOptions ho;
-  ho.water_density_kg_m3 = kRho;
-  ho.gravity_m_s2 = kG;
-  absl::StatusOr<mesh::Hydrostatics> free = mesh::ComputeHydrostatics(*wetted, ho, std::nullopt);
-  ASSERT_TRUE(free.ok()) << free.status();
-  mesh::MassProperties mp;
-  mp.mass_kg = free->displacement_kg;
-  mp.centre_of_gravity_m = Eigen::Vector3d(free->centre_of_buoyancy_m.x(), 0.0, 0.0);
-  mp.radii_of_gyration_m = Eigen::Vector3d(0.0, 0.75, 0.75);
-  absl::StatusOr<mesh::Hydrostatics> hs = mesh::ComputeHydrostatics(*wetted, ho, mp);
-  ASSERT_TRUE(hs.ok()) << hs.status();
-  absl::StatusOr<std::shared_ptr<const SeakeepingModel>> model =
-      SeakeepingModel::Create(*tables, hull->surface, *hs);
-  ASSERT_TRUE(model.ok()) << model.status();
-  const absl::StatusOr<bem::RigidBodyMatrices> rb = bem::MakeRigidBodyMatrices(*hs, Eigen::Vector3d::Zero());
+  const test_support::WigleySeakeepingCase wigley = test_support::MakeWigleySeakeepingCase(0.3);
+  ASSERT_TRUE(wigley.ok());
+  const SeakeepingModel& model = *wigley.model;
+  const bem::InfluenceTables& tables = *wigley.tables;
+  const mesh::Hydrostatics& hs = wigley.hydrostatics;
+  const double speed = tables.options().speed_m_s;
+  const absl::StatusOr<bem::RigidBodyMatrices> rb = bem::MakeRigidBodyMatrices(hs, Eigen::Vector3d::Zero());
   ASSERT_TRUE(rb.ok());
 
   std::printf("Wigley III Fn 0.3 head seas, a = %.3f m: run / RAO (heave, pitch)\n", kAmplitude);
   for (const double lambda_over_l : {1.0, 1.25, 1.5, 2.0}) {
     const double omega = std::sqrt(kG * 2.0 * kPi / (lambda_over_l * kL));
-    const double we = bem::EncounterFrequency(omega, 180.0, o.speed_m_s, kG);
+    const double we = bem::EncounterFrequency(omega, 180.0, speed, kG);
     // Frequency domain, heave and pitch free.
     const bem::RadiationCoefficients rc =
-        bem::RadiationCoefficientsFromImpulse((*model)->radiation(), {we}, bem::kDefaultTaperFraction);
-    const bem::HarmonicSolver solver(*tables, we);
-    const bem::WaveExcitation x = bem::ComputeWaveExcitation(*tables, solver, omega, 180.0);
+        bem::RadiationCoefficientsFromImpulse(model.radiation(), {we}, bem::kDefaultTaperFraction);
+    const bem::HarmonicSolver solver(tables, we);
+    const bem::WaveExcitation x = bem::ComputeWaveExcitation(tables, solver, omega, 180.0);
     Eigen::Matrix<cd, 6, 6> z;
     for (int i = 0; i < 6; ++i) {
       for (int j = 0; j < 6; ++j) {
         z(i, j) = -we * we * (rb->mass(i, j) + rc.added_mass[0](i, j)) + cd(0.0, we) * rc.damping[0](i, j) +
-                  hs->restoring(i, j);
+                  hs.restoring(i, j);
       }
     }
     const bem::Vector6cd rao = bem::SolveFreeModes(z, x.froude_krylov + x.diffraction,
@@ -145,7 +122,7 @@ TEST(SeakeepingRegularWaveTest, SteadyStateMatchesFrequencyDomainRao) {
       s.duration_s = 40.0;
       s.ramp_s = 5.0;
       s.froude_krylov = fk;
-      absl::StatusOr<RunResult> r = RunSeakeeping(**model, {*wave}, s, nullptr);
+      absl::StatusOr<RunResult> r = RunSeakeeping(model, {*wave}, s, nullptr);
       ASSERT_TRUE(r.ok()) << r.status();
       const cd h = FitAmplitude(*r, Column(*r, "heave"), we, 25.0) / kAmplitude;
       const cd p = FitAmplitude(*r, Column(*r, "pitch"), we, 25.0) / kAmplitude;
