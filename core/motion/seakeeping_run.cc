@@ -272,6 +272,9 @@ absl::StatusOr<RunResult> RunSeakeeping(const SeakeepingModel& model,
   RunResult out;
   if (nonlinear) {
     d.pressure = std::make_unique<HullPressureIntegrator>(model.hull_surface(), d.rho, d.g);
+    if (d.wave) {  // the fast wave sampler (hull_pressure.h): the field's own components
+      if (absl::Status s = d.pressure->AttachWave(components, d.wave->options()); !s.ok()) return s;
+    }
     d.static_residual = d.pressure->Force(Vector6d::Zero(), nullptr, 0.0, 0.0) + d.Weight(Vector6d::Zero());
     out.static_residual = d.static_residual;
   }
