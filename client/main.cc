@@ -9,6 +9,7 @@
 
 #include "absl/status/status.h"
 #include "absl/strings/str_format.h"
+#include "client/calm_water_commands.h"
 #include "client/cli_args.h"
 #include "client/hull_commands.h"
 #include "client/hydrodynamics_commands.h"
@@ -34,7 +35,7 @@ int main(int argc, char** argv) {
   const std::set<std::string> value_flags = {
       "--server", "--timeout",  "--mesh", "--format",       "--scale",    "--builtin", "--mass",
       "--lcg",    "--tcg",      "--vcg",  "--kg",           "--gyradius", "--rho",     "--gravity",
-      "--out",    "--speed-kn", "--dt",   "--memory-steps", "--omega",
+      "--out",    "--speed-kn", "--dt",   "--memory-steps", "--omega", "--max-iterations",
       // run, runs list
       "--regular", "--jonswap", "--spectrum", "--duration", "--seed", "--components", "--modes",
       "--route", "--ramp", "--transient", "--cross-flow-cd", "--hull", "--hs", "--tp", "--since",
@@ -91,10 +92,12 @@ int main(int argc, char** argv) {
     status = RunRunCommand(context, rest);
   } else if (command == "runs") {
     status = RunRunsCommand(context, rest);
+  } else if (command == "calm-water") {
+    status = RunCalmWaterCommand(context, rest);
   } else {
     std::fprintf(stderr,
                  "seaway: unknown command '%s' (allowed: hull, health, prepare, coefficients, "
-                 "run, runs; see --help)\n",
+                 "run, runs, calm-water; see --help)\n",
                  command.c_str());
     return kExitUsage;
   }

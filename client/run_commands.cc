@@ -62,6 +62,7 @@ v1::RunRecord RecordOf(const v1::RunHeader& header, const v1::RunStatistics& sta
   *r.mutable_request() = header.request();
   *r.mutable_channels() = header.channels();
   *r.mutable_statistics() = statistics.channels();
+  if (header.has_sea()) *r.mutable_sea() = header.sea();
   return r;
 }
 
@@ -133,6 +134,10 @@ absl::Status Show(const CommandContext& context, const ParsedArgs& args) {
     }
     json.EndArray().Key("statistics");
     WriteStatisticsJson(statistics, json);
+    if (record->has_sea()) {
+      json.Key("sea_discretisation");
+      WriteSeaDiscretisationJson(record->sea(), json);
+    }
     json.Key("run_code_version").Integer(record->run_code_version());
     json.Key("table_code_version").Integer(record->table_code_version()).EndObject();
     std::cout << json.text() << "\n";
@@ -233,12 +238,19 @@ absl::Status RunRunCommand(const CommandContext& context, const ParsedArgs& args
     WriteRequestJson(header.request(), json);
     json.Key("statistics");
     WriteStatisticsJson(statistics, json);
+    if (header.has_sea()) {
+      json.Key("sea_discretisation");
+      WriteSeaDiscretisationJson(header.sea(), json);
+    }
     json.Key("out").String(out.value_or("")).Key("rows").Integer(rows);
     json.Key("warnings").BeginArray();
     for (const std::string& w : statistics.warnings()) json.String(w);
     json.EndArray().EndObject();
     std::cout << json.text() << "\n";
   } else {
+    if (header.has_sea()) {
+      std::cout << "sea: " << DescribeSeaDiscretisation(header.sea()) << "\n";
+    }
     std::cout << FormatStatistics(statistics);
     if (out) std::cout << absl::StrFormat("wrote %s (%d rows)\n", *out, rows);
     std::cout << absl::StrFormat("%s in %.2f s; %s\n",

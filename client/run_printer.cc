@@ -78,6 +78,32 @@ std::string DescribeSea(const v1::SeaState& sea) {
   return s;
 }
 
+std::string DescribeSeaDiscretisation(const v1::SeaDiscretisation& sea) {
+  if (sea.components() == 0) return "";
+  const double target = sea.target_variance_m2();
+  return absl::StrFormat(
+      "%d component%s, omega %.4g..%.4g rad/s, variance %.5g m^2 of m0 %.5g m^2 (%.2f%%), "
+      "|omega_e| up to %.4g rad/s (limit 0.9 pi / dt = %.4g rad/s)%s",
+      sea.components(), sea.components() == 1 ? "" : "s", sea.omega_min_rad_s(),
+      sea.omega_max_rad_s(), sea.discrete_variance_m2(), target,
+      target > 0.0 ? 100.0 * sea.discrete_variance_m2() / target : 100.0,
+      sea.max_encounter_frequency_rad_s(), sea.encounter_limit_rad_s(),
+      sea.cut_by_encounter_limit() ? ", spectrum cut at the encounter limit" : "");
+}
+
+void WriteSeaDiscretisationJson(const v1::SeaDiscretisation& sea, JsonWriter& json) {
+  json.BeginObject()
+      .Key("components").Integer(sea.components())
+      .Key("omega_min_rad_s").Number(sea.omega_min_rad_s())
+      .Key("omega_max_rad_s").Number(sea.omega_max_rad_s())
+      .Key("target_variance_m2").Number(sea.target_variance_m2())
+      .Key("discrete_variance_m2").Number(sea.discrete_variance_m2())
+      .Key("encounter_limit_rad_s").Number(sea.encounter_limit_rad_s())
+      .Key("max_encounter_frequency_rad_s").Number(sea.max_encounter_frequency_rad_s())
+      .Key("cut_by_encounter_limit").Bool(sea.cut_by_encounter_limit())
+      .EndObject();
+}
+
 std::string DescribeModes(const v1::RunRequest& request) {
   std::string s;
   for (int m : request.free_modes()) {
@@ -125,6 +151,9 @@ std::string FormatRunRecord(const v1::RunRecord& record) {
                                       m.speed_m_s(), m.speed_m_s() / kMetresPerSecondPerKnot,
                                       m.heading_deg()));
   absl::StrAppend(&s, absl::StrFormat("  sea       %s\n", DescribeSea(q.sea())));
+  if (record.has_sea()) {
+    absl::StrAppend(&s, absl::StrFormat("  sea run   %s\n", DescribeSeaDiscretisation(record.sea())));
+  }
   absl::StrAppend(&s, absl::StrFormat(
                           "  time      %.6g s at dt %.6g s (%d steps), K %d, ramp %.6g s, "
                           "statistics after %.6g s\n",

@@ -10,6 +10,9 @@ namespace seaway::client {
 
 // "JONSWAP Hs 3.5 m, Tp 7.8 s, gamma 3.3, 200 components, seed 1", "regular a 1 m, T 8 s", ...
 std::string DescribeSea(const v1::SeaState& sea);
+// "200 components, omega 0.45..4.9 rad/s, variance 0.76 of m0 0.77 m^2 (99.6%), |omega_e| up
+// to 56 rad/s (limit 0.9 pi / dt = 56.5), cut at the encounter limit": empty when absent.
+std::string DescribeSeaDiscretisation(const v1::SeaDiscretisation& sea);
 // "heave,pitch" (the free modes of a canonical request).
 std::string DescribeModes(const v1::RunRequest& request);
 // The statistics table, one line per channel, with a header line.
@@ -21,6 +24,7 @@ std::string FormatRunRecord(const v1::RunRecord& record);
 
 void WriteStatisticsJson(const v1::RunStatistics& statistics, JsonWriter& json);  // an array
 void WriteSummaryJson(const v1::RunSummary& summary, JsonWriter& json);           // an object
+void WriteSeaDiscretisationJson(const v1::SeaDiscretisation& sea, JsonWriter& json);  // object
 void WriteRequestJson(const v1::RunRequest& request, JsonWriter& json);           // an object
 
 }  // namespace seaway::client

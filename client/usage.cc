@@ -76,7 +76,15 @@ Commands:
       Hs/Tp are H = 2a and T for regular waves. DATE is UTC, YYYY-MM-DD[THH:MM:SS].
   runs show ID                   the stored run's request and statistics table
   runs export ID --out FILE.csv  the stored run's time series (as run --out)
-  Streaming commands (prepare, coefficients, run) wait for the server without a deadline
+  calm-water HULL --speed-kn V[,V...] [--dt S] [--memory-steps K] [--max-iterations N]
+      Calm-water running attitude per speed by the paper's iteration (free to heave and
+      pitch, the hull re-clipped and its tables rebuilt at each new attitude): a table of
+      speed (kn), Froude number U / sqrt(g L_wl), trim (deg, positive bow down) and rise of
+      the centre of gravity (m, positive up), both relative to the hull at rest. Mass
+      properties as registered (without --mass: the displacement at rest, G above B).
+      Results are stored; an identical request is answered from the store ("cached").
+      --max-iterations N  per speed, 1..100 (default 10); not converged: FAILED_PRECONDITION
+  Streaming commands (prepare, coefficients, run, calm-water) wait for the server without a deadline
   unless --timeout is given; interrupting `run` cancels it (nothing is stored).
 IDs and HULL: the full id (hull or run) or a unique prefix of at least 8 characters.
 

@@ -5,7 +5,6 @@
 #include "absl/strings/str_format.h"
 #include "core/motion/seakeeping_run.h"
 #include "server/hydrodynamics_conversions.h"
-#include "server/run_sea.h"
 
 namespace seaway::server {
 namespace {
@@ -45,16 +44,14 @@ absl::StatusOr<std::shared_ptr<const motion::SeakeepingModel>> CoreRunExecutor::
   return *model;
 }
 
-absl::StatusOr<motion::RunResult> CoreRunExecutor::Execute(const StoredHull& hull,
-                                                           const RunSpec& spec,
-                                                           RunObserver& observer) {
+absl::StatusOr<motion::RunResult> CoreRunExecutor::Execute(
+    const StoredHull& hull, const RunSpec& spec,
+    const std::vector<waves::WaveComponent>& components, RunObserver& observer) {
   if (spec.route == RunRoute::kDirect) {
     return absl::UnimplementedError(
         "route = direct: not available yet (core/motion integrates the response route only); "
         "use route response");
   }
-  absl::StatusOr<std::vector<waves::WaveComponent>> components = RunWaveComponents(spec);
-  if (!components.ok()) return components.status();
   bool stopped = false;
   absl::StatusOr<PreparedTables> prepared =
       tables_->Prepare(hull, spec.tables, [&](const ProgressSnapshot& snapshot) {
@@ -76,7 +73,7 @@ absl::StatusOr<motion::RunResult> CoreRunExecutor::Execute(const StoredHull& hul
   start.steps = spec.steps;
   ToProto(*prepared, hull, &start.tables);
   if (!observer.OnStart(start)) return absl::CancelledError("the run was stopped before it began");
-  return motion::RunSeakeeping(**model, *components, settings,
+  return motion::RunSeakeeping(**model, components, settings,
                                [&](const motion::RunBatch& batch) { return observer.OnBatch(batch); });
 }
 

@@ -1,8 +1,8 @@
 #pragma once
 // The real run executor: prepares the influence tables through the registry (streaming their
 // progress), builds the hull's seakeeping model once per tables key and keeps it for the life of
-// the process (with the tables it refers to), discretises the sea (run_sea.h) and integrates the
-// motions with motion::RunSeakeeping, relaying each batch to the observer. Thread-safe: models
+// the process (with the tables it refers to) and integrates the
+// motions in the given sea with motion::RunSeakeeping, relaying each batch to the observer. Thread-safe: models
 // are shared read-only; one model is built at a time.
 
 #include <map>
@@ -28,6 +28,7 @@ class CoreRunExecutor final : public RunExecutor {
   // TableRegistry::Prepare, SeakeepingModel::Create (e.g. a rotation free without a radius of
   // gyration) and RunSeakeeping; CANCELLED when the observer stops the run.
   absl::StatusOr<motion::RunResult> Execute(const StoredHull& hull, const RunSpec& spec,
+                                            const std::vector<waves::WaveComponent>& components,
                                             RunObserver& observer) override;
   std::size_t models() const;  // models held in memory
 

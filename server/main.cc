@@ -15,6 +15,8 @@
 
 #include "absl/strings/str_format.h"
 #include "server/coefficient_calculator.h"
+#include "server/calm_water_coordinator.h"
+#include "server/calm_water_solver.h"
 #include "server/core_run_executor.h"
 #include "server/hull_service.h"
 #include "server/hydrodynamics_service.h"
@@ -24,6 +26,7 @@
 #include "server/server_options.h"
 #include "server/table_registry.h"
 #include "storage/database.h"
+#include "storage/calm_water_store.h"
 #include "storage/run_store.h"
 #include "storage/table_store.h"
 
@@ -90,7 +93,11 @@ int main(int argc, char** argv) {
   seaway::storage::RunStore run_store(database->get());
   CoreRunExecutor run_executor(&tables);
   RunCoordinator runs(&store, &run_store, &run_executor);
-  RunServiceImpl run_service(&runs);
+  // Calm-water attitudes: converged results recorded in the same database.
+  seaway::storage::CalmWaterStore calm_water_store(database->get());
+  CoreCalmWaterSolver calm_water_solver;
+  CalmWaterCoordinator calm_water(&store, &calm_water_store, &calm_water_solver);
+  RunServiceImpl run_service(&runs, &calm_water);
 
   grpc::EnableDefaultHealthCheckService(true);
   grpc::ServerBuilder builder;

@@ -7,6 +7,7 @@
 
 namespace seaway::server {
 
-inline constexpr int kRunCodeVersion = 1;
+// 2: the sea is cut at 0.9 pi / dt in encounter frequency (run_sea.h) and its summary stored.
+inline constexpr int kRunCodeVersion = 2;
 
 }  // namespace seaway::server

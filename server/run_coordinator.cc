@@ -13,6 +13,7 @@
 #include "server/run_filter.h"
 #include "server/run_record.h"
 #include "server/run_request.h"
+#include "server/run_sea.h"
 #include "server/stored_hull.h"
 #include "server/table_code_version.h"
 
@@ -176,13 +177,17 @@ absl::Status RunCoordinator::Run(const v1::RunRequest& request, RunStream& strea
   absl::StatusOr<std::optional<storage::RunRecordRow>> stored = runs_->Find(id);
   if (!stored.ok()) return stored.status();
   if (stored->has_value()) return Replay(**stored, stream);
+  // The sea against the time step, before the executor (and so the header) is reached.
+  absl::StatusOr<RunSea> sea = RunWaveComponents(*spec, hull->environment.gravity_m_s2);
+  if (!sea.ok()) return sea.status();
 
   v1::RunHeader identity;
   identity.set_run_id(id);
   *identity.mutable_request() = CanonicalRunRequest(*spec, hull->id);
   identity.set_hull_name(hull->hull.name());
+  *identity.mutable_sea() = sea->summary;
   StreamingObserver observer(stream, std::move(identity));
-  absl::StatusOr<motion::RunResult> result = executor_->Execute(*hull, *spec, observer);
+  absl::StatusOr<motion::RunResult> result = executor_->Execute(*hull, *spec, sea->components, observer);
   if (!observer.contract_error().ok()) return observer.contract_error();
   if (observer.client_gone() || stream.Cancelled()) return ClientGone();
   if (!result.ok()) return result.status();
@@ -194,9 +199,10 @@ absl::Status RunCoordinator::Run(const v1::RunRequest& request, RunStream& strea
 
   v1::RunResponse last;
   v1::RunStatistics* statistics = last.mutable_statistics();
-  *statistics = StatisticsOf(*result);
-  const storage::RunRecordRow row = MakeRunRow(*spec, *hull, id, key_text, *result,
-                                               absl::ToUnixMillis(absl::Now()), kRunCodeVersion);
+  *statistics = StatisticsOf(*result, sea->summary);
+  const storage::RunRecordRow row =
+      MakeRunRow(*spec, *hull, id, key_text, *result, sea->summary,
+                 absl::ToUnixMillis(absl::Now()), kRunCodeVersion);
   absl::StatusOr<bool> inserted = runs_->Insert(row);
   statistics->set_stored(inserted.ok());
   if (!inserted.ok()) {

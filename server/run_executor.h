@@ -4,6 +4,8 @@
 // the tables, builds the seakeeping model and calls motion::RunSeakeeping; tests inject fakes.
 //
 // Contract of Execute, on the calling thread:
+// `components`: the run's sea, already discretised and checked against the time step by the
+// caller (run_sea.h), so a sea the time step cannot resolve fails before anything is computed.
 //   1. zero or more observer.OnTablesProgress (while the tables are prepared),
 //   2. exactly one observer.OnStart, before any batch, with the channels, dt and steps,
 //   3. observer.OnBatch for consecutive rows in time order, starting at row 0,
@@ -16,6 +18,7 @@
 
 #include "absl/status/statusor.h"
 #include "core/motion/seakeeping_run.h"
+#include "core/waves/wave_component.h"
 #include "seaway/v1/tables.pb.h"
 #include "server/build_progress.h"
 #include "server/run_request.h"
@@ -43,8 +46,9 @@ class RunExecutor {
  public:
   virtual ~RunExecutor() = default;
   // `spec` is validated (ValidateRunRequest); `hull` is the hull it names.
-  virtual absl::StatusOr<motion::RunResult> Execute(const StoredHull& hull, const RunSpec& spec,
-                                                    RunObserver& observer) = 0;
+  virtual absl::StatusOr<motion::RunResult> Execute(
+      const StoredHull& hull, const RunSpec& spec,
+      const std::vector<waves::WaveComponent>& components, RunObserver& observer) = 0;
 };
 
 }  // namespace seaway::server

@@ -16,7 +16,8 @@ std::vector<v1::Channel> ToProto(const std::vector<motion::ChannelInfo>& channel
   return out;
 }
 
-v1::RunStatistics StatisticsOf(const motion::RunResult& result) {
+v1::RunStatistics StatisticsOf(const motion::RunResult& result,
+                               const v1::SeaDiscretisation& sea) {
   v1::RunStatistics out;
   for (std::size_t i = 0; i < result.statistics.size(); ++i) {
     const analysis::ChannelStatistics& s = result.statistics[i];
@@ -42,6 +43,13 @@ v1::RunStatistics StatisticsOf(const motion::RunResult& result) {
         "force",
         f(0), f(1), f(2), f(3), f(4), f(5)));
   }
+  if (sea.cut_by_encounter_limit() && sea.target_variance_m2() > 0.0) {
+    out.add_warnings(absl::StrFormat(
+        "the spectrum was cut at omega = %.4g rad/s so that every component meets the ship below "
+        "0.9 pi / dt = %.4g rad/s: the run represents %.4g m^2 of its m0 = %.4g m^2 (%.2f%%)",
+        sea.omega_max_rad_s(), sea.encounter_limit_rad_s(), sea.discrete_variance_m2(),
+        sea.target_variance_m2(), 100.0 * sea.discrete_variance_m2() / sea.target_variance_m2()));
+  }
   return out;
 }
 
@@ -60,7 +68,8 @@ absl::Status CheckResultShape(const motion::RunResult& r) {
 
 storage::RunRecordRow MakeRunRow(const RunSpec& spec, const StoredHull& hull,
                                  const std::string& id, const std::string& key_text,
-                                 const motion::RunResult& result, std::int64_t created_unix_ms,
+                                 const motion::RunResult& result,
+                                 const v1::SeaDiscretisation& sea, std::int64_t created_unix_ms,
                                  int code_version) {
   storage::RunRecordRow row;
   storage::RunSummaryRecord& m = row.summary;
@@ -85,8 +94,9 @@ storage::RunRecordRow MakeRunRow(const RunSpec& spec, const StoredHull& hull,
   for (v1::Channel& c : ToProto(result.channels)) *header.add_channels() = std::move(c);
   header.set_time_step_s(result.time_step_s);
   header.set_steps(result.steps);
+  *header.mutable_sea() = sea;
   row.channels = header.SerializeAsString();
-  row.statistics = StatisticsOf(result).SerializeAsString();
+  row.statistics = StatisticsOf(result, sea).SerializeAsString();
   row.values = EncodeRunValues(result.values);
   return row;
 }
@@ -151,6 +161,7 @@ v1::RunRecord ToRunRecord(const storage::RunRecordRow& row, const DecodedRun& ru
     absl::SimpleAtoi(rest.substr(0, rest.find(' ')), &table_code_version);
   }
   r.set_table_code_version(table_code_version);
+  if (run.header.has_sea()) *r.mutable_sea() = run.header.sea();
   return r;
 }
 

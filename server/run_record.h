@@ -1,7 +1,7 @@
 #pragma once
 // A finished run between its three forms: the core's result (motion::RunResult), the database
 // row (storage::RunRecordRow: summary columns, serialised canonical request, channels as a
-// serialised RunHeader holding only channels, dt and steps, statistics as a serialised
+// serialised RunHeader holding only channels, dt, steps and the sea summary, statistics as a serialised
 // RunStatistics, values as little-endian float64) and the wire messages of runs.proto.
 
 #include <cstdint>
@@ -18,8 +18,10 @@
 namespace seaway::server {
 
 std::vector<v1::Channel> ToProto(const std::vector<motion::ChannelInfo>& channels);
-// The statistics table of a result, rows in channel order, with the ratios to the wave.
-v1::RunStatistics StatisticsOf(const motion::RunResult& result);
+// The statistics table of a result, rows in channel order, with the ratios to the wave; a
+// warning when the sea was cut at the encounter limit (how much of m0 the run represents).
+v1::RunStatistics StatisticsOf(const motion::RunResult& result,
+                               const v1::SeaDiscretisation& sea);
 
 // InvalidArgument when the result's shapes disagree (values not (steps + 1) x channels,
 // statistics or ratios not one per channel): such a result is never stored.
@@ -28,7 +30,8 @@ absl::Status CheckResultShape(const motion::RunResult& result);
 // The row to insert for a finished run. `result` must have passed CheckResultShape.
 storage::RunRecordRow MakeRunRow(const RunSpec& spec, const StoredHull& hull,
                                  const std::string& id, const std::string& key_text,
-                                 const motion::RunResult& result, std::int64_t created_unix_ms,
+                                 const motion::RunResult& result,
+                                 const v1::SeaDiscretisation& sea, std::int64_t created_unix_ms,
                                  int code_version);
 
 v1::RunSummary ToProto(const storage::RunSummaryRecord& summary);
@@ -37,7 +40,7 @@ v1::RunSummary ToProto(const storage::RunSummaryRecord& summary);
 // channels/dt/steps and the statistics table; `values` (steps + 1) x channels.
 struct DecodedRun {
   v1::RunRequest request;
-  v1::RunHeader header;  // channels, time_step_s, steps (run_id and cached not set)
+  v1::RunHeader header;  // channels, time_step_s, steps, sea (run_id and cached not set)
   v1::RunStatistics statistics;
   Eigen::MatrixXd values;
 };

@@ -37,7 +37,38 @@ class GrpcRunStream final : public RunStream {
   long long messages_ = 0;
 };
 
+class GrpcCalmWaterStream final : public CalmWaterStream {
+ public:
+  GrpcCalmWaterStream(grpc::ServerContext* context,
+                      grpc::ServerWriter<v1::CalmWaterResponse>* writer)
+      : context_(context), writer_(writer) {}
+  bool Write(const v1::CalmWaterResponse& response) override {
+    if (response.has_result()) {
+      ++results_;
+      cached_ += response.result().cached() ? 1 : 0;
+    }
+    return writer_->Write(response);
+  }
+  bool Cancelled() const override { return context_->IsCancelled(); }
+  std::string Detail() const { return absl::StrFormat("results=%d cached=%d", results_, cached_); }
+
+ private:
+  grpc::ServerContext* context_;
+  grpc::ServerWriter<v1::CalmWaterResponse>* writer_;
+  int results_ = 0;
+  int cached_ = 0;
+};
+
 }  // namespace
+
+grpc::Status RunServiceImpl::CalmWater(grpc::ServerContext* context,
+                                       const v1::CalmWaterRequest* request,
+                                       grpc::ServerWriter<v1::CalmWaterResponse>* writer) {
+  RequestLog log("CalmWater", context);
+  GrpcCalmWaterStream stream(context, writer);
+  const absl::Status status = calm_water_->Run(*request, stream);
+  return log.Done(ToGrpcStatus(status), stream.Detail());
+}
 
 grpc::Status RunServiceImpl::Run(grpc::ServerContext* context, const v1::RunRequest* request,
                                  grpc::ServerWriter<v1::RunResponse>* writer) {

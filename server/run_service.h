@@ -1,16 +1,18 @@
 #pragma once
 // gRPC adapter of the run service (run_service.proto): wraps the ServerWriter and ServerContext
-// as a RunStream, calls RunCoordinator, maps the status, logs one line per request. No logic
+// as a RunStream (CalmWaterStream), calls RunCoordinator (CalmWaterCoordinator), maps the status, logs one line per request. No logic
 // lives here.
 
 #include "seaway/v1/run_service.grpc.pb.h"
+#include "server/calm_water_coordinator.h"
 #include "server/run_coordinator.h"
 
 namespace seaway::server {
 
 class RunServiceImpl final : public v1::RunService::Service {
  public:
-  explicit RunServiceImpl(RunCoordinator* runs) : runs_(runs) {}
+  RunServiceImpl(RunCoordinator* runs, CalmWaterCoordinator* calm_water)
+      : runs_(runs), calm_water_(calm_water) {}
 
   grpc::Status Run(grpc::ServerContext* context, const v1::RunRequest* request,
                    grpc::ServerWriter<v1::RunResponse>* writer) override;
@@ -18,9 +20,12 @@ class RunServiceImpl final : public v1::RunService::Service {
                       v1::RunRecord* response) override;
   grpc::Status ListRuns(grpc::ServerContext* context, const v1::ListRunsRequest* request,
                         v1::ListRunsResponse* response) override;
+  grpc::Status CalmWater(grpc::ServerContext* context, const v1::CalmWaterRequest* request,
+                         grpc::ServerWriter<v1::CalmWaterResponse>* writer) override;
 
  private:
   RunCoordinator* runs_;
+  CalmWaterCoordinator* calm_water_;
 };
 
 }  // namespace seaway::server

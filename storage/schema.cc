@@ -62,6 +62,25 @@ const std::vector<const char*>& SchemaMigrations() {
         CREATE INDEX runs_by_hull ON runs (hull_id, created_unix_ms);
         CREATE INDEX runs_by_created ON runs (created_unix_ms, id);
       )sql",
+      // 4: finished calm-water attitudes, one row per (hull, U, dt, K, g, rho, code version),
+      // keyed by SHA-256 of that key text; the result is a serialised wire message.
+      R"sql(
+        CREATE TABLE calm_water (
+          id              TEXT PRIMARY KEY NOT NULL,  -- SHA-256 hex of the key text
+          key_text        TEXT NOT NULL,
+          hull_id         TEXT NOT NULL,              -- full hull id (hulls.id)
+          speed_m_s       REAL NOT NULL,
+          time_step_s     REAL NOT NULL,
+          memory_steps    INTEGER NOT NULL,
+          code_version    INTEGER NOT NULL,           -- the server's calm-water code version
+          trim_deg        REAL NOT NULL,              -- positive bow down
+          rise_of_cog_m   REAL NOT NULL,              -- positive up
+          seconds         REAL NOT NULL,              -- wall time of the computation
+          created_unix_ms INTEGER NOT NULL,
+          result          BLOB NOT NULL               -- serialised result
+        ) STRICT;
+        CREATE INDEX calm_water_by_hull ON calm_water (hull_id, speed_m_s);
+      )sql",
   };
   return kMigrations;
 }

@@ -17,6 +17,8 @@ namespace seaway::motion {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
+constexpr double kMaxTrimStepRad = 0.02;        // about 1.1 deg per iteration
+constexpr double kMaxHeaveStepFraction = 0.01;  // of the hull's length per iteration
 
 // Heave force and pitch moment (about the body origin at (0, 0, heave)) of the steady linear
 // disturbance pressure at speed u on `wetted` (earth-aligned frame).
@@ -83,6 +85,10 @@ absl::Status Iterate(const mesh::PanelMesh& surface, const mesh::MassProperties&
                      std::vector<CalmWaterIteration>* log, const CalmWaterProgress& progress,
                      bool* converged) {
   *converged = false;
+  double xmin = 1e300, xmax = -1e300;
+  for (const auto& v : surface.vertices()) xmin = std::min(xmin, v.x()), xmax = std::max(xmax, v.x());
+  const double length_m = xmax - xmin;
+  double relaxation = 1.0, previous_size = 0.0;
   for (int it = 0; it < o.max_iterations; ++it) {
     absl::StatusOr<mesh::PanelMesh> wetted = mesh::ClipAtWaterplane(surface, *att);
     if (!wetted.ok()) return wetted.status();
@@ -102,12 +108,25 @@ absl::Status Iterate(const mesh::PanelMesh& surface, const mesh::MassProperties&
           "calm water at U = %g m/s: singular hydrostatic stiffness at heave %g m, trim %g rad", u,
           att->heave_m, att->trim_rad));
     }
-    att->heave_m += step(0);
-    att->trim_rad += step(1);
     if (std::abs(step(0)) < heave_tol && std::abs(step(1)) < o.trim_tolerance_rad) {
+      att->heave_m += step(0);
+      att->trim_rad += step(1);
       *converged = true;
       return absl::OkStatus();
     }
+    // The hydrostatic stiffness ignores how the steady force changes with the attitude, so the
+    // full step can overshoot and oscillate (the PHF at speed): halve the relaxation whenever
+    // the step (scaled by the tolerances) grows, and cap each step at kMaxTrimStepRad and
+    // kMaxHeaveStepFraction of the hull's length.
+    const double size = std::abs(step(0)) / heave_tol + std::abs(step(1)) / o.trim_tolerance_rad;
+    if (it > 0 && size > previous_size) relaxation = std::max(relaxation * 0.5, 1.0 / 16.0);
+    previous_size = size;
+    Eigen::Vector2d applied = relaxation * step;
+    const double scale = std::max({1.0, std::abs(applied(0)) / (kMaxHeaveStepFraction * length_m),
+                                   std::abs(applied(1)) / kMaxTrimStepRad});
+    applied /= scale;
+    att->heave_m += applied(0);
+    att->trim_rad += applied(1);
   }
   return absl::OkStatus();
 }

@@ -3,7 +3,9 @@
 // iteration (formulation section 6): at the current attitude, clip the hull, build its influence
 // tables, compute the steady disturbance of the uniform stream and its pressure force, and move
 // the hull to where that force, the hydrostatic force and the weight balance in heave and pitch;
-// repeat with the new wetted mesh until the change is below a tolerance.
+// repeat with the new wetted mesh until the change is below a tolerance. The Newton step uses the
+// hydrostatic stiffness only, so it is relaxed (halved whenever the step grows) and capped
+// (1.1 deg of trim and 1% of the hull's length of heave per iteration).
 //
 // The steady disturbance is the large-time step response of the surge velocity problem (body
 // condition d phi/dn = U n_1 from t = 0, bem/radiation_impulse.h): the linear pressure

@@ -20,6 +20,8 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 constexpr const char* kModeNames[6] = {"surge", "sway", "heave", "roll", "pitch", "yaw"};
+// Largest rotation of a run, rad; translations are limited to half the hull's length.
+constexpr double kRotationLimitRad = 0.5;
 
 bool ValidName(const std::string& s) {
   if (s.empty() || s.size() > 32) return false;
@@ -56,6 +58,7 @@ struct Dynamics {
   Vector6d static_residual = Vector6d::Zero();
   Eigen::Vector3d cog = Eigen::Vector3d::Zero();
   double mass = 0.0;
+  double length_limit = 0.0;  // m, half the hull's length
 
   // Total external force (everything but -A_inf x'' on the left) at state (x, x') and time t,
   // with the memory sums ca, cv at that time.
@@ -244,6 +247,11 @@ absl::StatusOr<RunResult> RunSeakeeping(const SeakeepingModel& model,
   d.a_inf = model.radiation().added_mass_inf;
   d.free = settings.free_modes;
   d.mass = model.hydrostatics().mass.mass_kg;
+  {
+    double xmin = 1e300, xmax = -1e300;
+    for (const auto& v : model.hull_surface().vertices()) xmin = std::min(xmin, v.x()), xmax = std::max(xmax, v.x());
+    d.length_limit = 0.5 * (xmax - xmin);
+  }
   d.cog = model.hydrostatics().mass.centre_of_gravity_m;
   for (int j = 0; j < 6; ++j) {
     if (d.free[static_cast<std::size_t>(j)]) d.free_index.push_back(j);
@@ -336,6 +344,18 @@ absl::StatusOr<RunResult> RunSeakeeping(const SeakeepingModel& model,
       batch_start = n + 1;
     }
     if (n == steps) break;
+    // The body-linear model holds for motions small against the hull: beyond these limits the
+    // record is meaningless (e.g. the linear forward-speed pitch instability at high Froude
+    // number, or a hull thrown out of the water), so the run stops with the reason.
+    for (int j = 0; j < 6; ++j) {
+      const double limit = j < 3 ? d.length_limit : kRotationLimitRad;
+      if (std::abs(x(j)) > limit) {
+        return absl::FailedPreconditionError(absl::StrFormat(
+            "the motion left the range of the body-linear model at step %d (t = %g s): %s = %g %s "
+            "(limit %g); the case is unstable or far too severe for this model",
+            n, t, kModeNames[j], x(j), j < 3 ? "m" : "rad", limit));
+      }
+    }
 
     // Memory samples of step n, then the sums at t_{n+1}.
     memory.Push(xd + d.u * SpeedTerm(x), xdd + d.u * SpeedTerm(xd));

@@ -116,7 +116,9 @@ absl::StatusOr<std::vector<ChannelInfo>> RunChannels(const SeakeepingModel& mode
 // Runs the ship in the sea `components` (waves/discretisation.h; regular: one component).
 // InvalidArgument for bad settings or components (also a component whose encounter frequency
 // is not below the Nyquist frequency pi / dt); Cancelled when the sink returns false;
-// Internal when the integration diverges (non-finite state: the step and mode named).
+// Internal when the integration diverges (non-finite state: the step and mode named);
+// FailedPrecondition when a translation exceeds half the hull's length or a rotation 0.5 rad
+// (the body-linear model is void there: the record would be meaningless).
 absl::StatusOr<RunResult> RunSeakeeping(const SeakeepingModel& model,
                                         const std::vector<waves::WaveComponent>& components,
                                         const RunSettings& settings, const BatchSink& sink);

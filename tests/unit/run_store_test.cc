@@ -148,7 +148,7 @@ TEST(RunStoreMigrationTest, SchemaTwoFileGainsTheRunsTable) {
     auto db = Database::Open(path);  // current schema, then wind it back to v2
     ASSERT_TRUE(db.ok());
     (*db)->WithConnection([](sqlite3* raw) {
-      return sqlite3_exec(raw, "DROP TABLE runs; PRAGMA user_version = 2;", nullptr, nullptr,
+      return sqlite3_exec(raw, "DROP TABLE calm_water; DROP TABLE runs; PRAGMA user_version = 2;", nullptr, nullptr,
                           nullptr);
     });
   }

@@ -28,8 +28,10 @@ using test_support::IsErrorWithMessage;
 class FakeExecutor final : public RunExecutor {
  public:
   absl::StatusOr<motion::RunResult> Execute(const StoredHull& hull, const RunSpec& spec,
+                                            const std::vector<waves::WaveComponent>& components,
                                             RunObserver& observer) override {
     ++calls;
+    last_components = components.size();
     last_hull_id = hull.id;
     ProgressSnapshot progress;
     progress.phase = "memory";
@@ -81,6 +83,7 @@ class FakeExecutor final : public RunExecutor {
   bool batch_before_start = false;
   bool drop_a_row = false;
   std::string last_hull_id;
+  std::size_t last_components = 0;
 };
 
 // Records every message; cancels (as a client going away) after `cancel_after` batches.
@@ -227,6 +230,46 @@ TEST_F(RunCoordinatorTest, IdenticalRequestIsReplayedFromTheStoreWithoutExecutin
   ASSERT_TRUE(second.messages.back().has_statistics());
   EXPECT_EQ(second.messages.back().statistics().channels(0).std_dev(), 2.0);
   EXPECT_EQ(StoredRuns(), 1u);
+}
+
+TEST_F(RunCoordinatorTest, SeaCutAtTheEncounterLimitIsReportedStoredAndReplayed) {
+  v1::RunRequest q = Request();
+  q.mutable_tables()->set_speed_m_s(25.72);  // 50 kn: the automatic JONSWAP range reaches past
+  q.mutable_tables()->set_time_step_s(0.1);    // 0.9 pi / dt in encounter frequency
+  q.mutable_sea()->mutable_jonswap()->set_tp_s(7.8);
+  q.set_duration_s(1.0);
+  FakeStream first, second;
+  ASSERT_TRUE(coordinator_->Run(q, first).ok());
+  ASSERT_TRUE(first.messages[1].has_header());
+  const v1::SeaDiscretisation& sea = first.messages[1].header().sea();
+  EXPECT_TRUE(sea.cut_by_encounter_limit());
+  EXPECT_LT(sea.discrete_variance_m2(), sea.target_variance_m2());
+  EXPECT_EQ(executor_.last_components, 200u);
+  ASSERT_TRUE(first.messages.back().has_statistics());
+  ASSERT_GE(first.messages.back().statistics().warnings_size(), 1);
+  EXPECT_THAT(first.messages.back().statistics().warnings(0), HasSubstr("cut at omega"));
+  ASSERT_TRUE(coordinator_->Run(q, second).ok());
+  EXPECT_TRUE(second.messages.front().header().cached());
+  EXPECT_EQ(second.messages.front().header().sea().SerializeAsString(), sea.SerializeAsString());
+  v1::GetRunRequest get;
+  get.set_run_id(first.messages[1].header().run_id());
+  auto record = coordinator_->Get(get);
+  ASSERT_TRUE(record.ok()) << record.status();
+  EXPECT_DOUBLE_EQ(record->sea().discrete_variance_m2(), sea.discrete_variance_m2());
+}
+
+TEST_F(RunCoordinatorTest, SeaTheTimeStepCannotResolveFailsBeforeTheHeader) {
+  v1::RunRequest q = Request();
+  q.mutable_tables()->set_speed_m_s(25.72);
+  q.mutable_tables()->set_time_step_s(0.1);
+  q.mutable_sea()->mutable_regular()->set_amplitude_m(0.5);
+  q.mutable_sea()->mutable_regular()->set_period_s(1.0);
+  FakeStream stream;
+  const absl::Status status = coordinator_->Run(q, stream);
+  EXPECT_EQ(status.code(), absl::StatusCode::kInvalidArgument);
+  EXPECT_THAT(status, IsErrorWithMessage(HasSubstr("sea.regular.period_s")));
+  EXPECT_EQ(executor_.calls, 0);
+  EXPECT_TRUE(stream.messages.empty());
 }
 
 TEST_F(RunCoordinatorTest, AnotherSeedIsAnotherRun) {

@@ -116,8 +116,9 @@ TEST(RunRequestTest, RegularWaveIgnoresSeedAndComponents) {
   EXPECT_EQ(s->sea.summary_hs_m, 2.0);  // wave height 2a
   EXPECT_EQ(s->sea.summary_tp_s, 8.0);
   EXPECT_FALSE(CanonicalRunRequest(*s, kHull).sea().has_seed());
-  absl::StatusOr<std::vector<waves::WaveComponent>> c = RunWaveComponents(*s);
-  ASSERT_TRUE(c.ok()) << c.status();
+  absl::StatusOr<RunSea> sea = RunWaveComponents(*s, 9.81);
+  ASSERT_TRUE(sea.ok()) << sea.status();
+  const std::vector<waves::WaveComponent>* c = &sea->components;
   ASSERT_EQ(c->size(), 1u);
   EXPECT_EQ((*c)[0].amplitude_m, 1.0);
   EXPECT_EQ((*c)[0].heading_deg, 180.0);
@@ -128,8 +129,10 @@ TEST(RunRequestTest, SeededSpectrumGivesTheSameComponentsEveryTime) {
   q.mutable_sea()->set_components(50);
   absl::StatusOr<RunSpec> s = ValidateRunRequest(q);
   ASSERT_TRUE(s.ok());
-  auto a = RunWaveComponents(*s), b = RunWaveComponents(*s);
-  ASSERT_TRUE(a.ok() && b.ok());
+  auto sa = RunWaveComponents(*s, 9.81), sb = RunWaveComponents(*s, 9.81);
+  ASSERT_TRUE(sa.ok() && sb.ok());
+  const auto* a = &sa->components;
+  const auto* b = &sb->components;
   ASSERT_EQ(a->size(), 50u);
   for (std::size_t i = 0; i < a->size(); ++i) EXPECT_EQ((*a)[i].phase_rad, (*b)[i].phase_rad);
 }
