@@ -4,19 +4,11 @@
 #include <array>
 #include <cmath>
 
+#include "core/motion/rigid_motion.h"
+
 namespace seaway::motion {
 namespace {
 
-Eigen::Matrix3d BodyToEarth(const Vector6d& x) {
-  const double c4 = std::cos(x(3)), s4 = std::sin(x(3));
-  const double c5 = std::cos(x(4)), s5 = std::sin(x(4));
-  const double c6 = std::cos(x(5)), s6 = std::sin(x(5));
-  Eigen::Matrix3d rx, ry, rz;
-  rx << 1, 0, 0, 0, c4, -s4, 0, s4, c4;
-  ry << c5, 0, s5, 0, 1, 0, -s5, 0, c5;
-  rz << c6, -s6, 0, s6, c6, 0, 0, 0, 1;
-  return rz * ry * rx;
-}
 
 enum class PanelState : unsigned char { kDry, kWet, kCut, kUndecided };
 
@@ -88,7 +80,7 @@ absl::Status HullPressureIntegrator::AttachWave(const std::vector<waves::WaveCom
 Vector6d HullPressureIntegrator::Force(const Vector6d& x, const waves::WaveField* wave,
                                        double wave_scale, double t_s,
                                        HullPressureSummary* summary) const {
-  const Eigen::Matrix3d r = BodyToEarth(x);
+  const Eigen::Matrix3d r = BodyToEarthRotation(x);
   const Eigen::Vector3d origin = x.head<3>();
   const bool waves_on = wave != nullptr && wave_scale != 0.0;
   const bool fast = waves_on && sampler_ != nullptr && sampler_->Matches(*wave);

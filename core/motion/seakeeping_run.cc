@@ -12,6 +12,7 @@
 #include "core/bem/wave_excitation.h"
 #include "core/motion/hull_pressure.h"
 #include "core/motion/radiation_memory.h"
+#include "core/motion/rigid_motion.h"
 #include "core/motion/wave_excitation_series.h"
 #include "core/waves/wave_field.h"
 
@@ -83,13 +84,7 @@ struct Dynamics {
   }
 
   Vector6d Weight(const Vector6d& x) const {
-    const double c4 = std::cos(x(3)), s4 = std::sin(x(3)), c5 = std::cos(x(4)), s5 = std::sin(x(4));
-    const double c6 = std::cos(x(5)), s6 = std::sin(x(5));
-    Eigen::Matrix3d rx, ry, rz;
-    rx << 1, 0, 0, 0, c4, -s4, 0, s4, c4;
-    ry << c5, 0, s5, 0, 1, 0, -s5, 0, c5;
-    rz << c6, -s6, 0, s6, c6, 0, 0, 0, 1;
-    const Eigen::Vector3d rg = rz * ry * rx * cog;
+    const Eigen::Vector3d rg = BodyToEarthRotation(x) * cog;
     const Eigen::Vector3d w(0.0, 0.0, -mass * g);
     Vector6d f;
     f.head<3>() = w;

@@ -21,6 +21,7 @@
 #include "core/mesh/hydrostatics.h"
 #include "core/mesh/parametric/builtin_hull.h"
 #include "core/motion/hull_pressure.h"
+#include "core/motion/rigid_motion.h"
 #include "core/waves/discretisation.h"
 #include "core/waves/spectrum.h"
 #include "core/waves/wave_component.h"
@@ -33,16 +34,6 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr double kRho = 1025.0;
 constexpr double kG = 9.81;
 
-Eigen::Matrix3d BodyToEarth(const Vector6d& x) {
-  const double c4 = std::cos(x(3)), s4 = std::sin(x(3));
-  const double c5 = std::cos(x(4)), s5 = std::sin(x(4));
-  const double c6 = std::cos(x(5)), s6 = std::sin(x(5));
-  Eigen::Matrix3d rx, ry, rz;
-  rx << 1, 0, 0, 0, c4, -s4, 0, s4, c4;
-  ry << c5, 0, s5, 0, 1, 0, -s5, 0, c5;
-  rz << c6, -s6, 0, s6, c6, 0, 0, 0, 1;
-  return rz * ry * rx;
-}
 
 // The previous HullPressureIntegrator::Force, verbatim but for the names (global bound A,
 // s x s sub-panels with the exact wave at every sub-centroid).
@@ -51,7 +42,7 @@ Vector6d ReferenceForce(const mesh::PanelMesh& surface, double rho, int s, const
   struct Piece {
     Eigen::Vector3d point, area;
   };
-  const Eigen::Matrix3d r = BodyToEarth(x);
+  const Eigen::Matrix3d r = BodyToEarthRotation(x);
   const Eigen::Vector3d origin = x.head<3>();
   const double amax = wave != nullptr ? wave_scale * wave->amplitude_m().sum() : 0.0;
   std::vector<Eigen::Vector3d> points, areas;
