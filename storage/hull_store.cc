@@ -4,6 +4,7 @@
 
 #include "absl/strings/ascii.h"
 #include "absl/strings/str_format.h"
+#include "storage/id_prefix.h"
 #include "storage/statement.h"
 
 namespace seaway::storage {
@@ -23,17 +24,7 @@ HullRecord ReadRow(const Statement& s) {
 }
 
 absl::Status ValidateIdText(std::string_view id) {
-  if (id.size() < kMinIdPrefix || id.size() > 64) {
-    return absl::InvalidArgumentError(absl::StrFormat(
-        "hull id '%s': give the full id or a prefix of %d to 64 hex characters", id, kMinIdPrefix));
-  }
-  for (char c : id) {
-    if (!absl::ascii_isxdigit(static_cast<unsigned char>(c)) || absl::ascii_isupper(c)) {
-      return absl::InvalidArgumentError(
-          absl::StrFormat("hull id '%s': only lower-case hex characters 0-9a-f allowed", id));
-    }
-  }
-  return absl::OkStatus();
+  return ValidateIdPrefix(id, "hull", kMinIdPrefix);
 }
 
 }  // namespace
@@ -58,27 +49,10 @@ absl::StatusOr<bool> HullStore::Insert(const HullRecord& hull) {
 
 absl::StatusOr<std::string> HullStore::ResolveId(std::string_view id_or_prefix) {
   if (absl::Status st = ValidateIdText(id_or_prefix); !st.ok()) return st;
-  return database_->WithConnection([&](sqlite3* db) -> absl::StatusOr<std::string> {
-    // Hex ids contain no LIKE wildcards, so a prefix match is exact.
-    Statement s(db, "SELECT id FROM hulls WHERE id LIKE ?1 || '%' ORDER BY id LIMIT 2");
-    if (!s.status().ok()) return s.status();
-    s.BindText(1, id_or_prefix);
-    std::vector<std::string> matches;
-    while (true) {
-      absl::StatusOr<bool> row = s.Step();
-      if (!row.ok()) return row.status();
-      if (!*row) break;
-      matches.push_back(s.ColumnText(0));
-    }
-    if (matches.empty()) {
-      return absl::NotFoundError(absl::StrFormat("hull '%s' not found", id_or_prefix));
-    }
-    if (matches.size() > 1) {
-      return absl::InvalidArgumentError(absl::StrFormat(
-          "hull id prefix '%s' is ambiguous (several hulls match); give more characters",
-          id_or_prefix));
-    }
-    return matches.front();
+  return database_->WithConnection([&](sqlite3* db) {
+    return ResolveIdPrefix(db,
+                           "SELECT id FROM hulls WHERE id LIKE ?1 || '%' ORDER BY id LIMIT 2",
+                           id_or_prefix, "hull");
   });
 }
 

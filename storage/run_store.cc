@@ -5,6 +5,7 @@
 #include "absl/strings/ascii.h"
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_format.h"
+#include "storage/id_prefix.h"
 #include "storage/statement.h"
 
 namespace seaway::storage {
@@ -48,17 +49,7 @@ RunRecordRow ReadRow(const Statement& s) {
 }
 
 absl::Status ValidateIdText(std::string_view id) {
-  if (id.size() < kMinIdPrefix || id.size() > 64) {
-    return absl::InvalidArgumentError(absl::StrFormat(
-        "run id '%s': give the full id or a prefix of %d to 64 hex characters", id, kMinIdPrefix));
-  }
-  for (char c : id) {
-    if (!absl::ascii_isxdigit(static_cast<unsigned char>(c)) || absl::ascii_isupper(c)) {
-      return absl::InvalidArgumentError(
-          absl::StrFormat("run id '%s': only lower-case hex characters 0-9a-f allowed", id));
-    }
-  }
-  return absl::OkStatus();
+  return ValidateIdPrefix(id, "run", kMinIdPrefix);
 }
 
 }  // namespace
@@ -110,29 +101,11 @@ absl::StatusOr<bool> RunStore::Insert(const RunRecordRow& run) {
 
 absl::StatusOr<std::string> RunStore::ResolveId(std::string_view id_or_prefix) {
   if (absl::Status st = ValidateIdText(id_or_prefix); !st.ok()) return st;
-  return database_->WithConnection([&](sqlite3* db) -> absl::StatusOr<std::string> {
-    // Hex ids contain no LIKE wildcards, so a prefix match is exact.
-    Statement s(db,
-                "SELECT id FROM runs WHERE id LIKE ?1 || '%' AND status = 'finished' "
-                "ORDER BY id LIMIT 2");
-    if (!s.status().ok()) return s.status();
-    s.BindText(1, id_or_prefix);
-    std::vector<std::string> matches;
-    while (true) {
-      absl::StatusOr<bool> row = s.Step();
-      if (!row.ok()) return row.status();
-      if (!*row) break;
-      matches.push_back(s.ColumnText(0));
-    }
-    if (matches.empty()) {
-      return absl::NotFoundError(absl::StrFormat("run '%s' not found", id_or_prefix));
-    }
-    if (matches.size() > 1) {
-      return absl::InvalidArgumentError(absl::StrFormat(
-          "run id prefix '%s' is ambiguous (several runs match); give more characters",
-          id_or_prefix));
-    }
-    return matches.front();
+  return database_->WithConnection([&](sqlite3* db) {
+    return ResolveIdPrefix(db,
+                           "SELECT id FROM runs WHERE id LIKE ?1 || '%' AND status = 'finished' "
+                           "ORDER BY id LIMIT 2",
+                           id_or_prefix, "run");
   });
 }
 
