@@ -2,7 +2,6 @@
 
 #include <sqlite3.h>
 
-#include "absl/strings/ascii.h"
 #include "absl/strings/str_format.h"
 #include "storage/id_prefix.h"
 #include "storage/statement.h"
