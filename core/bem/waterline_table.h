@@ -61,6 +61,7 @@
 #include "absl/status/status.h"
 #include "absl/status/statusor.h"
 #include "core/bem/memory_table.h"
+#include "core/green/transient_segment_integral.h"
 #include "core/mesh/panel_mesh.h"
 
 namespace seaway::bem {
@@ -90,27 +91,11 @@ absl::StatusOr<std::vector<WaterlineSegment>> FindWaterlineSegments(
 
 // The four line integrals of one segment (unit line density), for a field point p, a lag t and
 // a horizontal offset d (forward speed: d = (U t, 0)): R = |(x_p - x_q + dx, y_p - y_q + dy)|,
-// Z = z_p + z_q with z_q = 0 on the segment (the segment's z is ignored).
-struct WaterlineLineIntegrals {
-  double potential = 0.0;                                // int G^F dl,          1/s
-  Eigen::Vector3d gradient = Eigen::Vector3d::Zero();    // int grad_p G^F dl,   1/(m s)
-  double potential_t = 0.0;                              // int dG^F/dt dl,      1/s^2
-  Eigen::Vector3d gradient_t = Eigen::Vector3d::Zero();  // int d/dt grad_p G^F dl, 1/(m s^2)
-};
-
-struct WaterlineIntegralSummary {
-  int kernel_evaluations = 0;
-  int intervals = 0;    // sub-intervals at the end
-  bool capped = false;  // max_intervals reached before the tolerance
-};
-
-struct WaterlineIntegralOptions {
-  // Target error of each output relative to its envelope scale, in [1e-12, 0.1].
-  double tolerance = 1e-7;
-  // Cap on the sub-intervals of one integral, in [1, 4096].
-  int max_intervals = 512;
-  absl::Status Validate() const;
-};
+// Z = z_p + z_q with z_q = 0 on the segment (the segment's z is ignored). The rule and its
+// options are those of core/green/transient_segment_integral.h.
+using WaterlineLineIntegrals = green::TransientSegmentIntegrals;
+using WaterlineIntegralSummary = green::TransientSegmentSummary;
+using WaterlineIntegralOptions = green::TransientSegmentOptions;
 
 // The adaptive rule (header comment). t >= 0 (t = 0: the lag-0 limits; potential and gradient
 // are 0 there); t < 0 or a zero-length segment give zeros. field_point.z() must be < 0 (the
