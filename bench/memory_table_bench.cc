@@ -28,12 +28,14 @@
 #include <cstdio>
 #include <cstdlib>
 
+#include "core/bem/doublet_memory_table.h"
 #include "core/bem/memory_table.h"
 #include "core/mesh/clip.h"
 #include "core/mesh/parametric/builtin_hull.h"
 
 namespace {
 
+using seaway::bem::BuildDoubletMemoryTables;
 using seaway::bem::BuildMemoryTables;
 using seaway::bem::MemoryKernel;
 using seaway::bem::MemoryTableOptions;
@@ -57,6 +59,7 @@ const seaway::mesh::PanelMesh& Hull() {
   return mesh;
 }
 
+template <auto kBuilder>
 void BM_Build(benchmark::State& state) {
   MemoryTableOptions options;
   options.lags = static_cast<int>(state.range(0));
@@ -65,7 +68,7 @@ void BM_Build(benchmark::State& state) {
   options.threads = kThreads;
   const seaway::mesh::PanelMesh& mesh = Hull();
   for (auto _ : state) {
-    absl::StatusOr<MemoryTables> t = BuildMemoryTables(mesh, options);
+    absl::StatusOr<MemoryTables> t = kBuilder(mesh, options, {});
     if (!t.ok()) {
       state.SkipWithError(std::string(t.status().message()).c_str());
       return;
@@ -78,20 +81,31 @@ void BM_Build(benchmark::State& state) {
     state.counters["capped"] = static_cast<double>(s.capped_integrals);
     state.counters["last_lag_rel"] = s.last_lag_relative_magnitude;
     std::fprintf(stderr,
-                 "Build K=%d U=%.3f m/s: %.2f s, %zu bytes, %lld integrals, %.2f evals/pair, "
+                 "%s K=%d U=%.3f m/s: %.2f s, %zu bytes, %lld integrals, %.2f evals/pair, "
                  "%lld capped, last-lag rel %.3g\n",
-                 options.lags, options.speed_m_s, s.build_seconds, s.bytes,
+                 t->layout().doublet ? "DoubletBuild" : "Build", options.lags, options.speed_m_s, s.build_seconds, s.bytes,
                  static_cast<long long>(s.panel_integrals),
                  static_cast<double>(s.kernel_evaluations) / s.panel_integrals,
                  static_cast<long long>(s.capped_integrals), s.last_lag_relative_magnitude);
   }
 }
-BENCHMARK(BM_Build)
+BENCHMARK(BM_Build<&BuildMemoryTables>)
     ->Name("Build")
     ->Args({10, 0})
     ->Args({10, 3})
     ->Args({100, 0})
     ->Args({100, 3})
+    ->Iterations(1)
+    ->UseManualTime()
+    ->Unit(benchmark::kSecond);
+
+// The doublet tables of the same hull (issue 6: the combined source-doublet panels): surface
+// integrals as the source tables plus one line integral per mesh edge (evals_per_pair counts
+// both per panel integral).
+BENCHMARK(BM_Build<&BuildDoubletMemoryTables>)
+    ->Name("DoubletBuild")
+    ->Args({10, 0})
+    ->Args({10, 3})
     ->Iterations(1)
     ->UseManualTime()
     ->Unit(benchmark::kSecond);

@@ -1,6 +1,7 @@
 #include "core/bem/memory_table.h"
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -9,6 +10,7 @@
 #include <thread>
 
 #include "absl/strings/str_format.h"
+#include "core/bem/memory_table_builder.h"
 #include "core/green/transient_panel_integral.h"
 
 namespace seaway::bem {
@@ -99,32 +101,118 @@ absl::StatusOr<MemoryTables> BuildMemoryTables(const mesh::PanelMesh& wetted,
                                                const MemoryTableOptions& options,
                                                const MemoryProgressCallback& progress) {
   const auto start = std::chrono::steady_clock::now();
-  if (absl::Status s = options.Validate(); !s.ok()) return s;
-  if (wetted.empty())
-    return absl::InvalidArgumentError("BuildMemoryTables: the mesh has no panels");
-  if (wetted.symmetry().about_x0) {
-    return absl::InvalidArgumentError(
-        "BuildMemoryTables: symmetry about x = 0 is not supported (forward speed breaks it); "
-        "pass the Mirrored() mesh");
-  }
-  if (absl::Status s = CheckCollocationBelowSurface("BuildMemoryTables", wetted); !s.ok()) {
+  internal::MemoryBuildShape shape;
+  if (absl::Status s = internal::CheckMemoryBuild("BuildMemoryTables", wetted, options, &shape);
+      !s.ok()) {
     return s;
   }
-  const int n = wetted.panel_count();
-  const int images = wetted.symmetry().about_y0 ? 2 : 1;
-  const int kinds = options.time_derivatives ? 4 : 2;
-  const int lags = options.lags;
-  const std::size_t block = static_cast<std::size_t>(n) * static_cast<std::size_t>(n);
-  const double total_values = static_cast<double>(block) * kinds * images * lags;
+  const int n = shape.panels, images = shape.images, kinds = shape.kinds, lags = shape.lags;
+  const std::vector<green::TransientPanel> sources = internal::PrepareImagePanels(wetted, images);
+
+  MemoryTables tables;
+  tables.layout_ =
+      MemoryTableLayout{n, lags, images, kinds, options.time_step_s, options.speed_m_s};
+  tables.data_.assign(static_cast<std::size_t>(n) * n * kinds * images * lags, 0.0f);
+
+  green::TransientPanelOptions panel_options;
+  panel_options.tolerance = options.panel_tolerance;
+  panel_options.max_subpanels = options.max_subpanels;
+  float* const data = tables.data_.data();
+  const double dt = options.time_step_s;
+  const double u = options.speed_m_s;
+  const double g = options.gravity_m_s2;
+
+  auto work_row = [&](int i, internal::MemoryWorkerTotals& mine) {
+    const mesh::PanelGeometry& field = wetted.geometry()[static_cast<std::size_t>(i)];
+    const Eigen::Vector3d p = field.centroid;
+    const Eigen::Vector3d normal = field.normal;
+    for (int m = 1; m <= lags; ++m) {
+      const double t = m * dt;
+      const Eigen::Vector2d offset(u * t, 0.0);
+      for (int s = 0; s < images; ++s) {
+        const std::size_t row = static_cast<std::size_t>(i) * n;
+        float* out_n = data + tables.layout_.UncheckedOffset(m, 0, s) + row;
+        float* out_p = data + tables.layout_.UncheckedOffset(m, 1, s) + row;
+        float* out_nt = kinds == 4 ? data + tables.layout_.UncheckedOffset(m, 2, s) + row : nullptr;
+        float* out_pt = kinds == 4 ? data + tables.layout_.UncheckedOffset(m, 3, s) + row : nullptr;
+        float max_n = 0.0f, max_p = 0.0f, max_nt = 0.0f, max_pt = 0.0f;
+        for (int j = 0; j < n; ++j) {
+          const green::TransientPanelResult r = green::IntegrateTransientPanel(
+              sources[static_cast<std::size_t>(s) * n + j], p, offset, t, g, panel_options);
+          ++mine.integrals;
+          mine.evaluations += r.summary.kernel_evaluations;
+          if (r.summary.capped) ++mine.capped;
+          const float vn = static_cast<float>(normal.dot(r.integrals.gradient));
+          const float vp = static_cast<float>(r.integrals.potential);
+          out_n[j] = vn;
+          out_p[j] = vp;
+          max_n = std::max(max_n, std::abs(vn));
+          max_p = std::max(max_p, std::abs(vp));
+          if (kinds == 4) {
+            const float vnt = static_cast<float>(normal.dot(r.integrals.gradient_t));
+            const float vpt = static_cast<float>(r.integrals.potential_t);
+            out_nt[j] = vnt;
+            out_pt[j] = vpt;
+            max_nt = std::max(max_nt, std::abs(vnt));
+            max_pt = std::max(max_pt, std::abs(vpt));
+          }
+        }
+        float* lm = mine.lag_max.data();
+        const std::size_t mi = static_cast<std::size_t>(m - 1);
+        const std::size_t k_lags = static_cast<std::size_t>(lags);
+        lm[0 * k_lags + mi] = std::max(lm[0 * k_lags + mi], max_n);
+        lm[1 * k_lags + mi] = std::max(lm[1 * k_lags + mi], max_p);
+        if (kinds == 4) {
+          lm[2 * k_lags + mi] = std::max(lm[2 * k_lags + mi], max_nt);
+          lm[3 * k_lags + mi] = std::max(lm[3 * k_lags + mi], max_pt);
+        }
+      }
+    }
+  };
+  int threads_used = 0;
+  const std::vector<internal::MemoryWorkerTotals> totals =
+      internal::ForEachFieldRow(shape, options.threads, progress, work_row, &threads_used);
+  internal::FinishMemorySummary(shape, options, totals, threads_used,
+                                tables.data_.size() * sizeof(float), &tables.summary_);
+  tables.summary_.build_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return tables;
+}
+
+namespace internal {
+
+absl::Status CheckMemoryBuild(const char* caller, const mesh::PanelMesh& wetted,
+                              const MemoryTableOptions& options, MemoryBuildShape* shape) {
+  if (absl::Status s = options.Validate(); !s.ok()) return s;
+  if (wetted.empty()) {
+    return absl::InvalidArgumentError(absl::StrFormat("%s: the mesh has no panels", caller));
+  }
+  if (wetted.symmetry().about_x0) {
+    return absl::InvalidArgumentError(absl::StrFormat(
+        "%s: symmetry about x = 0 is not supported (forward speed breaks it); pass the "
+        "Mirrored() mesh",
+        caller));
+  }
+  if (absl::Status s = CheckCollocationBelowSurface(caller, wetted); !s.ok()) return s;
+  shape->panels = wetted.panel_count();
+  shape->images = wetted.symmetry().about_y0 ? 2 : 1;
+  shape->kinds = options.time_derivatives ? 4 : 2;
+  shape->lags = options.lags;
+  const double total_values = static_cast<double>(shape->panels) * shape->panels * shape->kinds *
+                              shape->images * shape->lags;
   if (total_values * sizeof(float) > static_cast<double>(options.max_bytes)) {
     return absl::ResourceExhaustedError(absl::StrFormat(
-        "BuildMemoryTables: the tables would take %.4g bytes (N = %d panels, %d images, %d kinds, "
-        "K = %d lags), more than MemoryTableOptions.max_bytes = %d",
-        total_values * sizeof(float), n, images, kinds, lags, options.max_bytes));
+        "%s: the tables would take %.4g bytes (N = %d panels, %d images, %d kinds, K = %d lags), "
+        "more than MemoryTableOptions.max_bytes = %d",
+        caller, total_values * sizeof(float), shape->panels, shape->images, shape->kinds,
+        shape->lags, options.max_bytes));
   }
+  return absl::OkStatus();
+}
 
-  // Source panels: direct (s = 0) and y-images (s = 1), prepared once.
-  std::vector<green::TransientPanel> sources(static_cast<std::size_t>(n) * images);
+std::vector<green::TransientPanel> PrepareImagePanels(const mesh::PanelMesh& wetted, int images) {
+  const int n = wetted.panel_count();
+  std::vector<green::TransientPanel> panels(static_cast<std::size_t>(n) * images);
   for (int s = 0; s < images; ++s) {
     for (int j = 0; j < n; ++j) {
       const int count = wetted.panels()[static_cast<std::size_t>(j)].corner_count();
@@ -141,95 +229,33 @@ absl::StatusOr<MemoryTables> BuildMemoryTables(const mesh::PanelMesh& wetted,
       }
       if (count == 3) corners[3] = corners[2];
       // A degenerate panel (corner_count 0) integrates to zeros (rule kNone).
-      green::MakeTransientPanel(corners, count, &sources[static_cast<std::size_t>(s) * n + j]);
+      green::MakeTransientPanel(corners, count, &panels[static_cast<std::size_t>(s) * n + j]);
     }
   }
+  return panels;
+}
 
-  MemoryTables tables;
-  tables.layout_ =
-      MemoryTableLayout{n, lags, images, kinds, options.time_step_s, options.speed_m_s};
-  tables.data_.assign(static_cast<std::size_t>(total_values), 0.0f);
-
-  int threads = options.threads;
+std::vector<MemoryWorkerTotals> ForEachFieldRow(
+    const MemoryBuildShape& shape, int threads, const MemoryProgressCallback& progress,
+    const std::function<void(int row, MemoryWorkerTotals& totals)>& row, int* threads_used) {
+  const int n = shape.panels;
   if (threads == 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   threads = std::max(1, std::min(threads, (n + kRowsPerChunk - 1) / kRowsPerChunk));
-
-  green::TransientPanelOptions panel_options;
-  panel_options.tolerance = options.panel_tolerance;
-  panel_options.max_subpanels = options.max_subpanels;
-
-  struct WorkerTotals {
-    std::int64_t integrals = 0;
-    std::int64_t evaluations = 0;
-    std::int64_t capped = 0;
-    std::vector<float> lag_max;  // kinds x lags
-  };
-  std::vector<WorkerTotals> totals(static_cast<std::size_t>(threads));
-  for (WorkerTotals& t : totals) t.lag_max.assign(static_cast<std::size_t>(kinds) * lags, 0.0f);
-
+  std::vector<MemoryWorkerTotals> totals(static_cast<std::size_t>(threads));
+  for (MemoryWorkerTotals& t : totals) {
+    t.lag_max.assign(static_cast<std::size_t>(shape.kinds) * shape.lags, 0.0f);
+  }
   std::atomic<int> next_row{0};
   std::atomic<int> rows_done{0};
-  float* const data = tables.data_.data();
-  const double dt = options.time_step_s;
-  const double u = options.speed_m_s;
-  const double g = options.gravity_m_s2;
-
-  auto work_rows = [&](int worker, bool report) {
-    WorkerTotals& mine = totals[static_cast<std::size_t>(worker)];
+  auto work = [&](int worker, bool report) {
+    MemoryWorkerTotals& mine = totals[static_cast<std::size_t>(worker)];
     int last_percent = -1;
     for (;;) {
       const int first = next_row.fetch_add(kRowsPerChunk);
       if (first >= n) break;
       const int last = std::min(n, first + kRowsPerChunk);
       for (int i = first; i < last; ++i) {
-        const mesh::PanelGeometry& field = wetted.geometry()[static_cast<std::size_t>(i)];
-        const Eigen::Vector3d p = field.centroid;
-        const Eigen::Vector3d normal = field.normal;
-        for (int m = 1; m <= lags; ++m) {
-          const double t = m * dt;
-          const Eigen::Vector2d offset(u * t, 0.0);
-          for (int s = 0; s < images; ++s) {
-            const std::size_t row = static_cast<std::size_t>(i) * n;
-            float* out_n = data + tables.layout_.UncheckedOffset(m, 0, s) + row;
-            float* out_p = data + tables.layout_.UncheckedOffset(m, 1, s) + row;
-            float* out_nt =
-                kinds == 4 ? data + tables.layout_.UncheckedOffset(m, 2, s) + row : nullptr;
-            float* out_pt =
-                kinds == 4 ? data + tables.layout_.UncheckedOffset(m, 3, s) + row : nullptr;
-            float max_n = 0.0f, max_p = 0.0f, max_nt = 0.0f, max_pt = 0.0f;
-            for (int j = 0; j < n; ++j) {
-              const green::TransientPanelResult r = green::IntegrateTransientPanel(
-                  sources[static_cast<std::size_t>(s) * n + j], p, offset, t, g, panel_options);
-              ++mine.integrals;
-              mine.evaluations += r.summary.kernel_evaluations;
-              if (r.summary.capped) ++mine.capped;
-              const float vn = static_cast<float>(normal.dot(r.integrals.gradient));
-              const float vp = static_cast<float>(r.integrals.potential);
-              out_n[j] = vn;
-              out_p[j] = vp;
-              max_n = std::max(max_n, std::abs(vn));
-              max_p = std::max(max_p, std::abs(vp));
-              if (kinds == 4) {
-                const float vnt = static_cast<float>(normal.dot(r.integrals.gradient_t));
-                const float vpt = static_cast<float>(r.integrals.potential_t);
-                out_nt[j] = vnt;
-                out_pt[j] = vpt;
-                max_nt = std::max(max_nt, std::abs(vnt));
-                max_pt = std::max(max_pt, std::abs(vpt));
-              }
-            }
-            float* lm = mine.lag_max.data();
-            const std::size_t mi = static_cast<std::size_t>(m - 1);
-            lm[0 * lags + mi] = std::max(lm[0 * lags + mi], max_n);
-            lm[1 * lags + mi] = std::max(lm[1 * lags + mi], max_p);
-            if (kinds == 4) {
-              lm[2 * static_cast<std::size_t>(lags) + mi] =
-                  std::max(lm[2 * static_cast<std::size_t>(lags) + mi], max_nt);
-              lm[3 * static_cast<std::size_t>(lags) + mi] =
-                  std::max(lm[3 * static_cast<std::size_t>(lags) + mi], max_pt);
-            }
-          }
-        }
+        row(i, mine);
         const int done = rows_done.fetch_add(1) + 1;
         if (report && progress) {
           const int percent = static_cast<int>(100.0 * done / n);
@@ -241,43 +267,46 @@ absl::StatusOr<MemoryTables> BuildMemoryTables(const mesh::PanelMesh& wetted,
       }
     }
   };
-
   std::vector<std::thread> pool;
   pool.reserve(static_cast<std::size_t>(threads - 1));
-  for (int w = 1; w < threads; ++w) pool.emplace_back(work_rows, w, false);
-  work_rows(0, true);  // the calling thread works too and is the only one that reports
+  for (int w = 1; w < threads; ++w) pool.emplace_back(work, w, false);
+  work(0, true);  // the calling thread works too and is the only one that reports
   for (std::thread& th : pool) th.join();
   if (progress) progress(1.0);
+  *threads_used = threads;
+  return totals;
+}
 
-  MemoryTableSummary& summary = tables.summary_;
-  summary.threads = threads;
-  summary.lag_max_abs.assign(static_cast<std::size_t>(kinds) * lags, 0.0f);
-  for (const WorkerTotals& t : totals) {
-    summary.panel_integrals += t.integrals;
-    summary.kernel_evaluations += t.evaluations;
-    summary.capped_integrals += t.capped;
-    for (std::size_t q = 0; q < summary.lag_max_abs.size(); ++q) {
-      summary.lag_max_abs[q] = std::max(summary.lag_max_abs[q], t.lag_max[q]);
+void FinishMemorySummary(const MemoryBuildShape& shape, const MemoryTableOptions& options,
+                         const std::vector<MemoryWorkerTotals>& totals, int threads_used,
+                         std::size_t bytes, MemoryTableSummary* summary) {
+  const int kinds = shape.kinds, lags = shape.lags;
+  summary->threads = threads_used;
+  summary->lag_max_abs.assign(static_cast<std::size_t>(kinds) * lags, 0.0f);
+  for (const MemoryWorkerTotals& t : totals) {
+    summary->panel_integrals += t.integrals;
+    summary->kernel_evaluations += t.evaluations;
+    summary->capped_integrals += t.capped;
+    for (std::size_t q = 0; q < summary->lag_max_abs.size(); ++q) {
+      summary->lag_max_abs[q] = std::max(summary->lag_max_abs[q], t.lag_max[q]);
     }
   }
   double decay = 0.0;
   for (int k = 0; k < 2; ++k) {
-    const float* lm = summary.lag_max_abs.data() + static_cast<std::size_t>(k) * lags;
+    const float* lm = summary->lag_max_abs.data() + static_cast<std::size_t>(k) * lags;
     const float all = *std::max_element(lm, lm + lags);
     if (all > 0.0f) decay = std::max(decay, static_cast<double>(lm[lags - 1]) / all);
   }
-  summary.last_lag_relative_magnitude = decay;
-  summary.bytes = tables.data_.size() * sizeof(float);
-  if (summary.capped_integrals > 0) {
-    summary.warning = absl::StrFormat(
+  summary->last_lag_relative_magnitude = decay;
+  summary->bytes = bytes;
+  if (summary->capped_integrals > 0) {
+    summary->warning = absl::StrFormat(
         "%d of %d memory panel integrals hit the sub-panel cap (max_subpanels = %d) and may miss "
         "the tolerance %g (near-surface pairs at large lags)",
-        summary.capped_integrals, summary.panel_integrals, options.max_subpanels,
+        summary->capped_integrals, summary->panel_integrals, options.max_subpanels,
         options.panel_tolerance);
   }
-  summary.build_seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  return tables;
 }
 
+}  // namespace internal
 }  // namespace seaway::bem

@@ -129,6 +129,9 @@ struct MemoryTableLayout {
   int kinds = 2;             // 2 (N, P) or 4 (with the _t kinds)
   double time_step_s = 0.0;  // dt, s; lag m is t = m dt
   double speed_m_s = 0.0;    // U, m/s
+  // false: source tables (this header); true: doublet tables (doublet_memory_table.h), same
+  // kinds at the field point for a unit DOUBLET density on panel j.
+  bool doublet = false;
 
   std::size_t BlockFloats() const {
     return static_cast<std::size_t>(panels) * static_cast<std::size_t>(panels);
@@ -190,6 +193,9 @@ class MemoryTables {
   friend absl::StatusOr<MemoryTables> BuildMemoryTables(const mesh::PanelMesh& wetted,
                                                         const MemoryTableOptions& options,
                                                         const MemoryProgressCallback& progress);
+  friend absl::StatusOr<MemoryTables> BuildDoubletMemoryTables(
+      const mesh::PanelMesh& wetted, const MemoryTableOptions& options,
+      const MemoryProgressCallback& progress);
   MemoryTableLayout layout_;
   std::vector<float> data_;
   MemoryTableSummary summary_;

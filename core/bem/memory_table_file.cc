@@ -228,6 +228,12 @@ std::uint64_t MemoryTableChecksum(const void* data, std::size_t bytes) {
 absl::Status WriteMemoryTables(const std::string& path, const MemoryTables& tables,
                                const MemoryTableFileInfo& info) {
   if (path.empty()) return absl::InvalidArgumentError("WriteMemoryTables: empty path");
+  if (tables.layout().doublet) {
+    // Format version 1 has no field for the singularity: a doublet table written there would
+    // be read back as a source table.
+    return absl::FailedPreconditionError(absl::StrFormat(
+        "%s: WriteMemoryTables: doublet tables cannot be stored in format version 1", path));
+  }
   const int n = tables.panel_count();
   if (n <= 0 || tables.lags() <= 0) {
     return absl::InvalidArgumentError(absl::StrFormat(

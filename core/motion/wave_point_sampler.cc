@@ -223,10 +223,10 @@ bool WavePointSampler::BuildTable(const std::vector<double>& phi, double time, b
   constexpr int kMaxTerms = 40;
   const int mc = size();
   int terms = 0;  // Chebyshev terms in z
-  double zc = 0.0, zh = 1.0;
+  double zh = 1.0;  // half-width of the z interval (its centre is recomputed by the sampler)
   if (head) {
     zlo = std::floor(zlo * 4.0) / 4.0, zhi = std::ceil(zhi * 4.0) / 4.0 + 0.25;
-    zc = 0.5 * (zlo + zhi), zh = 0.5 * (zhi - zlo);
+    zh = 0.5 * (zhi - zlo);
     // Tail of e^{x t} = sum eps_n I_n(x) T_n(t), x <= k_max h: 2 I_{N}(x) ~ 2 (x/2)^N / N!.
     const double xm = k_max_ * zh;
     double term = 2.0;
