@@ -59,7 +59,25 @@ const seaway::mesh::PanelMesh& Hull() {
   return mesh;
 }
 
-template <auto kBuilder>
+// Which tables a Build case makes.
+enum class Kind { kSource, kDoublet, kSourceAndDoubletPotential };
+
+absl::StatusOr<MemoryTables> BuildKind(Kind kind, const seaway::mesh::PanelMesh& mesh,
+                                       const MemoryTableOptions& options) {
+  switch (kind) {
+    case Kind::kSource:
+      return BuildMemoryTables(mesh, options);
+    case Kind::kDoublet:
+      return BuildDoubletMemoryTables(mesh, options);
+    case Kind::kSourceAndDoubletPotential: {
+      MemoryTables doublets;
+      return BuildMemoryTables(mesh, options, {}, &doublets);
+    }
+  }
+  return absl::InternalError("unknown kind");
+}
+
+template <Kind kKind>
 void BM_Build(benchmark::State& state) {
   MemoryTableOptions options;
   options.lags = static_cast<int>(state.range(0));
@@ -68,7 +86,7 @@ void BM_Build(benchmark::State& state) {
   options.threads = kThreads;
   const seaway::mesh::PanelMesh& mesh = Hull();
   for (auto _ : state) {
-    absl::StatusOr<MemoryTables> t = kBuilder(mesh, options, {});
+    absl::StatusOr<MemoryTables> t = BuildKind(kKind, mesh, options);
     if (!t.ok()) {
       state.SkipWithError(std::string(t.status().message()).c_str());
       return;
@@ -83,13 +101,13 @@ void BM_Build(benchmark::State& state) {
     std::fprintf(stderr,
                  "%s K=%d U=%.3f m/s: %.2f s, %zu bytes, %lld integrals, %.2f evals/pair, "
                  "%lld capped, last-lag rel %.3g\n",
-                 t->layout().doublet ? "DoubletBuild" : "Build", options.lags, options.speed_m_s, s.build_seconds, s.bytes,
+                 kKind == Kind::kSource ? "Build" : kKind == Kind::kDoublet ? "DoubletBuild" : "SourceAndDoubletPotentialBuild", options.lags, options.speed_m_s, s.build_seconds, s.bytes,
                  static_cast<long long>(s.panel_integrals),
                  static_cast<double>(s.kernel_evaluations) / s.panel_integrals,
                  static_cast<long long>(s.capped_integrals), s.last_lag_relative_magnitude);
   }
 }
-BENCHMARK(BM_Build<&BuildMemoryTables>)
+BENCHMARK(BM_Build<Kind::kSource>)
     ->Name("Build")
     ->Args({10, 0})
     ->Args({10, 3})
@@ -102,10 +120,20 @@ BENCHMARK(BM_Build<&BuildMemoryTables>)
 // The doublet tables of the same hull (issue 6: the combined source-doublet panels): surface
 // integrals as the source tables plus one line integral per mesh edge (evals_per_pair counts
 // both per panel integral).
-BENCHMARK(BM_Build<&BuildDoubletMemoryTables>)
+BENCHMARK(BM_Build<Kind::kDoublet>)
     ->Name("DoubletBuild")
     ->Args({10, 0})
     ->Args({10, 3})
+    ->Iterations(1)
+    ->UseManualTime()
+    ->Unit(benchmark::kSecond);
+// The source tables with the doublet potentials from the same integrals (what the Morino
+// solver of a transom hull needs, lifting/unsteady_lifting.h): against Build/<K>/<fn>, the
+// cost of storing the second table.
+BENCHMARK(BM_Build<Kind::kSourceAndDoubletPotential>)
+    ->Name("SourceAndDoubletPotentialBuild")
+    ->Args({10, 3})
+    ->Args({100, 3})
     ->Iterations(1)
     ->UseManualTime()
     ->Unit(benchmark::kSecond);

@@ -51,6 +51,8 @@
 #include "core/bem/influence_tables.h"
 #include "core/bem/memory_convolution.h"
 #include "core/bem/source_time_stepper.h"
+#include "core/lifting/transom_lifting_surface.h"
+#include "core/lifting/unsteady_lifting.h"
 #include "core/mesh/clip.h"
 #include "core/mesh/parametric/builtin_hull.h"
 
@@ -245,6 +247,94 @@ BENCHMARK(BM_TimeStep)
     ->ArgName("speed")
     ->Arg(0)
     ->Arg(1)
+    ->Iterations(20)
+    ->UseManualTime()
+    ->Unit(benchmark::kMillisecond);
+
+// The time step of the source-doublet (Morino) solver with the transom wake
+// (core/lifting/unsteady_lifting.h) on the same hull with its transom face dry, 25 kn: the
+// symmetric class, one right-hand side (the lifting flow's own problem), marched past K steps.
+// Bytes per step: K lags x 2 kinds (source P and doublet DP potentials) x 2 images x N^2 x 4
+// (the closing rows, the wake rows' Rankine and memory products, N x n x K doubles, are
+// counted separately as wake_MB). The tables come from one build (BuildMemoryTables with the
+// doublet potentials as its second output), printed with the stepper's own set-up time (the
+// Rankine matrices and the wake rows' memory).
+void BM_LiftingStep(benchmark::State& state) {
+  static std::unique_ptr<seaway::lifting::TransomLiftingSurface> surface;
+  static std::unique_ptr<bem::MemoryTables> sources, doublets;
+  static std::unique_ptr<seaway::lifting::UnsteadyLiftingStepper> stepper;
+  static bem::MemoryTableView source_view, doublet_view;
+  const double u = kSpeeds_m_s[1];
+  if (!stepper) {
+    auto t = seaway::lifting::MakeTransomLiftingSurface(Hull());
+    if (!t.ok()) std::exit(1);
+    surface = std::make_unique<seaway::lifting::TransomLiftingSurface>(*std::move(t));
+    bem::MemoryTableOptions mo;
+    mo.speed_m_s = u;
+    mo.time_step_s = kTimeStep_s;
+    mo.lags = kLags;
+    mo.time_derivatives = false;
+    mo.threads = kThreads;
+    doublets = std::make_unique<bem::MemoryTables>();
+    const auto t0 = std::chrono::steady_clock::now();
+    auto built = bem::BuildMemoryTables(surface->surface.body, mo, {}, doublets.get());
+    const auto t1 = std::chrono::steady_clock::now();
+    if (!built.ok()) std::exit(1);
+    sources = std::make_unique<bem::MemoryTables>(*std::move(built));
+    source_view = sources->view();
+    doublet_view = doublets->view();
+    seaway::lifting::UnsteadyLiftingOptions lo;
+    lo.speed_m_s = u;
+    lo.time_step_s = kTimeStep_s;
+    lo.wake_rows = kLags;
+    lo.source_memory = &source_view;
+    lo.doublet_memory = &doublet_view;
+    lo.threads = kThreads;
+    auto st = seaway::lifting::UnsteadyLiftingStepper::Create(surface->surface, lo);
+    const auto t2 = std::chrono::steady_clock::now();
+    if (!st.ok()) std::exit(1);
+    stepper = std::make_unique<seaway::lifting::UnsteadyLiftingStepper>(*std::move(st));
+    std::fprintf(stderr,
+                 "lifting: dry-transom body %d panels, %d strips; source + doublet potential "
+                 "tables %.1f MB each in %.1f s; stepper set-up %.1f s\n",
+                 surface->surface.body.panel_count(), stepper->strips(),
+                 sources->data().size() * 4.0 / 1e6,
+                 std::chrono::duration<double>(t1 - t0).count(),
+                 std::chrono::duration<double>(t2 - t1).count());
+  }
+  const int n = surface->surface.body.panel_count();
+  Eigen::VectorXd sigma(n);
+  for (int j = 0; j < n; ++j) sigma[j] = u * surface->surface.body.geometry()[static_cast<std::size_t>(j)].normal.x();
+  const Eigen::VectorXd extra = surface->HydrostaticClosingTerm(u, 9.81);
+  while (stepper->steps() <= kLags) {
+    if (!stepper->Step(sigma, extra).ok()) std::exit(1);
+  }
+  const Bandwidth& bw = SharedBandwidth();
+  double best = 1e30;
+  for (auto _ : state) {
+    const auto t0 = std::chrono::steady_clock::now();
+    if (!stepper->Step(sigma, extra).ok()) std::exit(1);
+    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    best = std::min(best, s);
+    state.SetIterationTime(s);
+  }
+  benchmark::DoNotOptimize(stepper->mu().data());
+  const double bytes = kLags * 2.0 * 2.0 * static_cast<double>(n) * n * 4.0;
+  const double wake_bytes = 2.0 * kLags * static_cast<double>(n) * stepper->strips() * 8.0;
+  const double bound = bytes / (bw.copy_GBps * 1e9);
+  state.counters["table_MB"] = bytes / 1e6;
+  state.counters["wake_MB"] = wake_bytes / 1e6;
+  state.counters["best_ms"] = best * 1e3;
+  state.counters["bound_ms"] = bound * 1e3;
+  state.counters["ratio_best"] = best / bound;
+  std::fprintf(stderr,
+               "lifting step 25 kn: best %.2f ms, %.1f MB of tables (+ %.1f MB wake products) "
+               "-> %.1f GB/s; bound %.2f ms at copy %.1f GB/s: ratio %.2f\n",
+               best * 1e3, bytes / 1e6, wake_bytes / 1e6, bytes / best / 1e9, bound * 1e3,
+               bw.copy_GBps, best / bound);
+}
+BENCHMARK(BM_LiftingStep)
+    ->Name("LiftingStep")
     ->Iterations(20)
     ->UseManualTime()
     ->Unit(benchmark::kMillisecond);

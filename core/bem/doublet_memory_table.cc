@@ -78,7 +78,9 @@ absl::StatusOr<MemoryTables> BuildDoubletMemoryTables(const mesh::PanelMesh& wet
 
   MemoryTables tables;
   tables.layout_ =
-      MemoryTableLayout{n, lags, images, kinds, options.time_step_s, options.speed_m_s, true};
+      MemoryTableLayout{n,    lags, images, kinds, options.time_step_s, options.speed_m_s,
+                        true, options.doublet_velocities};
+  const bool velocities = options.doublet_velocities;
   tables.data_.assign(static_cast<std::size_t>(n) * n * kinds * images * lags, 0.0f);
 
   green::TransientPanelOptions panel_options;
@@ -103,7 +105,7 @@ absl::StatusOr<MemoryTables> BuildDoubletMemoryTables(const mesh::PanelMesh& wet
         const EdgeSet& set = edge_sets[static_cast<std::size_t>(s)];
         edge_v.assign(set.edges.size(), Eigen::Vector3d::Zero());
         edge_vt.assign(set.edges.size(), Eigen::Vector3d::Zero());
-        for (std::size_t e = 0; e < set.edges.size(); ++e) {
+        for (std::size_t e = 0; velocities && e < set.edges.size(); ++e) {
           green::TransientSegmentSummary one;
           const green::TransientSegmentIntegrals line = green::IntegrateTransientSegment(
               set.edges[e].a, set.edges[e].b, p, offset, t, g, segment_options, &one);

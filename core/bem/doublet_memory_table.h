@@ -26,7 +26,9 @@
 // gets direct + s image, as for sources.
 //
 // Options: MemoryTableOptions (panel_tolerance for the surface integrals; the edge integrals
-// use TransientSegmentOptions with the same tolerance). Errors as BuildMemoryTables.
+// use TransientSegmentOptions with the same tolerance; doublet_velocities = false skips the
+// velocity kinds, which then hold zeros, layout.normal_velocity_kinds = false). Errors as
+// BuildMemoryTables.
 // Parallel over field panels; deterministic.
 
 #include "absl/status/statusor.h"

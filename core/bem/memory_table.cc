@@ -99,7 +99,8 @@ const float* MemoryTables::Block(int lag, MemoryKernel kind, int image) const {
 
 absl::StatusOr<MemoryTables> BuildMemoryTables(const mesh::PanelMesh& wetted,
                                                const MemoryTableOptions& options,
-                                               const MemoryProgressCallback& progress) {
+                                               const MemoryProgressCallback& progress,
+                                               MemoryTables* doublet_potentials) {
   const auto start = std::chrono::steady_clock::now();
   internal::MemoryBuildShape shape;
   if (absl::Status s = internal::CheckMemoryBuild("BuildMemoryTables", wetted, options, &shape);
@@ -113,6 +114,15 @@ absl::StatusOr<MemoryTables> BuildMemoryTables(const mesh::PanelMesh& wetted,
   tables.layout_ =
       MemoryTableLayout{n, lags, images, kinds, options.time_step_s, options.speed_m_s};
   tables.data_.assign(static_cast<std::size_t>(n) * n * kinds * images * lags, 0.0f);
+  MemoryTables doublets;
+  float* doublet_data = nullptr;
+  if (doublet_potentials != nullptr) {
+    doublets.layout_ = tables.layout_;
+    doublets.layout_.doublet = true;
+    doublets.layout_.normal_velocity_kinds = false;
+    doublets.data_.assign(tables.data_.size(), 0.0f);
+    doublet_data = doublets.data_.data();
+  }
 
   green::TransientPanelOptions panel_options;
   panel_options.tolerance = options.panel_tolerance;
@@ -135,10 +145,22 @@ absl::StatusOr<MemoryTables> BuildMemoryTables(const mesh::PanelMesh& wetted,
         float* out_p = data + tables.layout_.UncheckedOffset(m, 1, s) + row;
         float* out_nt = kinds == 4 ? data + tables.layout_.UncheckedOffset(m, 2, s) + row : nullptr;
         float* out_pt = kinds == 4 ? data + tables.layout_.UncheckedOffset(m, 3, s) + row : nullptr;
+        float* out_dp =
+            doublet_data ? doublet_data + tables.layout_.UncheckedOffset(m, 1, s) + row : nullptr;
+        float* out_dpt = doublet_data && kinds == 4
+                             ? doublet_data + tables.layout_.UncheckedOffset(m, 3, s) + row
+                             : nullptr;
         float max_n = 0.0f, max_p = 0.0f, max_nt = 0.0f, max_pt = 0.0f;
         for (int j = 0; j < n; ++j) {
-          const green::TransientPanelResult r = green::IntegrateTransientPanel(
-              sources[static_cast<std::size_t>(s) * n + j], p, offset, t, g, panel_options);
+          const green::TransientPanel& source = sources[static_cast<std::size_t>(s) * n + j];
+          const green::TransientPanelResult r =
+              green::IntegrateTransientPanel(source, p, offset, t, g, panel_options);
+          if (out_dp != nullptr) {
+            // The doublet kernel: -(M n_j) . grad_p G^F (transient_doublet_panel.h).
+            const Eigen::Vector3d image_normal(source.normal.x(), source.normal.y(), -source.normal.z());
+            out_dp[j] = static_cast<float>(-image_normal.dot(r.integrals.gradient));
+            if (out_dpt != nullptr) out_dpt[j] = static_cast<float>(-image_normal.dot(r.integrals.gradient_t));
+          }
           ++mine.integrals;
           mine.evaluations += r.summary.kernel_evaluations;
           if (r.summary.capped) ++mine.capped;
@@ -176,6 +198,10 @@ absl::StatusOr<MemoryTables> BuildMemoryTables(const mesh::PanelMesh& wetted,
                                 tables.data_.size() * sizeof(float), &tables.summary_);
   tables.summary_.build_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (doublet_potentials != nullptr) {
+    doublets.summary_ = tables.summary_;  // the same integrals
+    *doublet_potentials = std::move(doublets);
+  }
   return tables;
 }
 

@@ -78,6 +78,10 @@ struct MemoryTableOptions {
   // Also store the t-derivative kinds (P_t, N_t); they come from the same kernel evaluations
   // (no extra cost in time) but double the memory.
   bool time_derivatives = true;
+  // Doublet tables only (doublet_memory_table.h): false skips the normal-velocity kinds (the
+  // edge integrals, most of the doublet build's cost); their blocks then hold zeros and the
+  // layout says so (normal_velocity_kinds = false). Morino solvers read only the potentials.
+  bool doublet_velocities = true;
   // Worker threads; 0 = std::thread::hardware_concurrency(). In [0, 1024].
   int threads = 0;
   // Refuse (ResourceExhausted) tables larger than this, bytes, >= 1.
@@ -132,6 +136,9 @@ struct MemoryTableLayout {
   // false: source tables (this header); true: doublet tables (doublet_memory_table.h), same
   // kinds at the field point for a unit DOUBLET density on panel j.
   bool doublet = false;
+  // false: the normal-velocity kinds (N, N_t) were not computed and hold zeros (doublet tables
+  // built with doublet_velocities = false).
+  bool normal_velocity_kinds = true;
 
   std::size_t BlockFloats() const {
     return static_cast<std::size_t>(panels) * static_cast<std::size_t>(panels);
@@ -192,7 +199,8 @@ class MemoryTables {
                                                     MemoryTables& memory);
   friend absl::StatusOr<MemoryTables> BuildMemoryTables(const mesh::PanelMesh& wetted,
                                                         const MemoryTableOptions& options,
-                                                        const MemoryProgressCallback& progress);
+                                                        const MemoryProgressCallback& progress,
+                                                        MemoryTables* doublet_potentials);
   friend absl::StatusOr<MemoryTables> BuildDoubletMemoryTables(
       const mesh::PanelMesh& wetted, const MemoryTableOptions& options,
       const MemoryProgressCallback& progress);
@@ -206,8 +214,14 @@ class MemoryTables {
 // 1-based; G^F has no limit at r' = 0); ResourceExhausted if the tables would exceed
 // options.max_bytes. Parallel over field panels (dynamic chunks of rows); deterministic (the
 // result does not depend on the thread count).
+// doublet_potentials, if not null, also receives the DOUBLET tables' potential kinds
+// (doublet_memory_table.h: DP = -(M n_j) . int grad_p G^F dS, from the same panel integrals, no
+// extra kernel evaluations; layout doublet = true, normal_velocity_kinds = false, those blocks
+// zero), for Morino solvers (lifting/unsteady_lifting.h). Twice the memory; max_bytes applies
+// to each.
 absl::StatusOr<MemoryTables> BuildMemoryTables(const mesh::PanelMesh& wetted,
                                                const MemoryTableOptions& options,
-                                               const MemoryProgressCallback& progress = {});
+                                               const MemoryProgressCallback& progress = {},
+                                               MemoryTables* doublet_potentials = nullptr);
 
 }  // namespace seaway::bem

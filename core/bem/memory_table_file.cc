@@ -228,7 +228,7 @@ std::uint64_t MemoryTableChecksum(const void* data, std::size_t bytes) {
 absl::Status WriteMemoryTables(const std::string& path, const MemoryTables& tables,
                                const MemoryTableFileInfo& info) {
   if (path.empty()) return absl::InvalidArgumentError("WriteMemoryTables: empty path");
-  if (tables.layout().doublet) {
+  if (tables.layout().doublet || !tables.layout().normal_velocity_kinds) {
     // Format version 1 has no field for the singularity: a doublet table written there would
     // be read back as a source table.
     return absl::FailedPreconditionError(absl::StrFormat(

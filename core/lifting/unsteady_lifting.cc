@@ -7,6 +7,7 @@
 #include <thread>
 
 #include "absl/strings/str_format.h"
+#include "core/bem/memory_convolution.h"
 #include "core/green/transient_doublet_panel.h"
 #include "core/lifting/doublet_panel.h"
 
@@ -212,6 +213,7 @@ absl::StatusOr<UnsteadyLiftingStepper> UnsteadyLiftingStepper::Create(
     }
     st.closing_.push_back(std::move(row));
   }
+  st.matrix_ = a;
   st.lu_.compute(a);
   st.rcond_ = st.lu_.rcond();
   if (!(st.rcond_ > 1e-14)) {
@@ -263,8 +265,8 @@ Eigen::VectorXd UnsteadyLiftingStepper::wake(int age) const {
   return wake_hist_[static_cast<std::size_t>(age)];
 }
 
-absl::Status UnsteadyLiftingStepper::Step(const Eigen::VectorXd& sigma,
-                                          const Eigen::VectorXd& extra) {
+absl::Status UnsteadyLiftingStepper::CheckStepInput(const Eigen::VectorXd& sigma,
+                                                    const Eigen::VectorXd& extra) const {
   if (sigma.size() != n_body_ || !sigma.allFinite() || extra.size() != n_strips_ ||
       !extra.allFinite()) {
     return absl::InvalidArgumentError(absl::StrFormat(
@@ -272,6 +274,78 @@ absl::Status UnsteadyLiftingStepper::Step(const Eigen::VectorXd& sigma,
         "finite closing terms (one per strip), got %d and %d",
         n_body_, n_strips_, static_cast<int>(sigma.size()), static_cast<int>(extra.size())));
   }
+  return absl::OkStatus();
+}
+
+Eigen::VectorXd UnsteadyLiftingStepper::ClosingConstant(const Eigen::VectorXd& sigma,
+                                                        const Eigen::VectorXd& extra) const {
+  Eigen::VectorXd constant(n_strips_);
+  for (int k = 0; k < n_strips_; ++k) {
+    double c = extra[k];
+    for (const WeightedPanel& w : strips_[static_cast<std::size_t>(k)].last_row) {
+      c += w.weight * normal_x_[w.panel] * sigma[w.panel];
+    }
+    constant[k] = c;
+  }
+  return constant;
+}
+
+absl::StatusOr<Eigen::VectorXd> UnsteadyLiftingStepper::SolveSteady(
+    const Eigen::VectorXd& sigma, const Eigen::VectorXd& extra, double taper_fraction) const {
+  if (absl::Status s = CheckStepInput(sigma, extra); !s.ok()) return s;
+  if (!(taper_fraction >= 0.0 && taper_fraction < 1.0)) {
+    return absl::InvalidArgumentError(absl::StrFormat(
+        "unsteady lifting: taper_fraction = %g: must be in [0, 1)", taper_fraction));
+  }
+  Eigen::MatrixXd a = matrix_;
+  // No time derivative in the steady state: undo the backward difference.
+  for (int k = 0; k < n_strips_; ++k) {
+    for (const WeightedPanel& w : strips_[static_cast<std::size_t>(k)].last_row) {
+      a(n_body_ + k, w.panel) += w.weight / (speed_ * dt_);
+    }
+  }
+  // Every wake row carries the newest strength.
+  for (int r = 1; r < lags_; ++r) {
+    a.block(0, n_body_, n_body_, n_strips_) += wake_rankine_[static_cast<std::size_t>(r)];
+    if (!wake_memory_.empty()) {
+      a.block(0, n_body_, n_body_, n_strips_) += wake_memory_[static_cast<std::size_t>(r)];
+    }
+  }
+  Eigen::VectorXd rhs = Eigen::VectorXd::Zero(n_body_ + n_strips_);
+  Eigen::MatrixXd source = source_rankine_;
+  if (doublet_memory_ != nullptr) {
+    const int n = n_body_;
+    const double t_end = lags_ * dt_, t0 = (1.0 - taper_fraction) * t_end;
+    for (int m = 1; m <= lags_; ++m) {
+      const double t = m * dt_;
+      const double c = t <= t0 ? 1.0 : 0.5 * (1.0 + std::cos(3.14159265358979323846 * (t - t0) / (t_end - t0)));
+      const double scale = c * dt_ / kFourPi;
+      for (int s = 0; s < doublet_memory_->layout.images; ++s) {
+        const float* dblock = doublet_memory_->Block(m, bem::MemoryKernel::kPotential, s);
+        const float* sblock = source_memory_->Block(m, bem::MemoryKernel::kPotential, s);
+        for (int i = 0; i < n; ++i) {
+          for (int j = 0; j < n; ++j) {
+            const std::size_t q = static_cast<std::size_t>(i) * n + j;
+            a(i, j) += scale * dblock[q];
+            source(i, j) -= scale * sblock[q];
+          }
+        }
+      }
+    }
+  }
+  rhs.head(n_body_) = -source * sigma;
+  rhs.tail(n_strips_) = -ClosingConstant(sigma, extra);
+  Eigen::PartialPivLU<Eigen::MatrixXd> lu(a);
+  if (!(lu.rcond() > 1e-14)) {
+    return absl::FailedPreconditionError(
+        absl::StrFormat("unsteady lifting: singular steady system (rcond %g)", lu.rcond()));
+  }
+  return Eigen::VectorXd(lu.solve(rhs));
+}
+
+absl::Status UnsteadyLiftingStepper::Step(const Eigen::VectorXd& sigma,
+                                          const Eigen::VectorXd& extra) {
+  if (absl::Status s = CheckStepInput(sigma, extra); !s.ok()) return s;
   // Before the solve: mu_hist_[m - 1] = mu^(n-m), sigma_hist_[m - 1] = sigma^(n-m) and
   // wake_hist_[r - 1] = w^(n-r) for the new step n.
   Eigen::VectorXd rhs = Eigen::VectorXd::Zero(n_body_ + n_strips_);
@@ -285,39 +359,32 @@ absl::Status UnsteadyLiftingStepper::Step(const Eigen::VectorXd& sigma,
   if (doublet_memory_ != nullptr) {
     // The memory terms of the symmetric class (direct + image blocks): sources enter with
     // -(dt / 4 pi), doublets with +(dt / 4 pi) (header comment); moved to the right-hand side.
-    const int n = n_body_;
     const int available = std::min(lags_, steps_);
     const double scale = dt_ / kFourPi;
+    const bool image = doublet_memory_->layout.images == 2;
+    std::vector<bem::ConvolutionTerm> terms;
+    terms.reserve(static_cast<std::size_t>(2 * available));
     for (int m = 1; m <= available; ++m) {
-      const Eigen::VectorXd& past_mu = mu_hist_[static_cast<std::size_t>(m - 1)];
-      const Eigen::VectorXd& past_sigma = sigma_hist_[static_cast<std::size_t>(m - 1)];
-      for (int s = 0; s < doublet_memory_->layout.images; ++s) {
-        const float* dblock = doublet_memory_->Block(m, bem::MemoryKernel::kPotential, s);
-        const float* sblock = source_memory_->Block(m, bem::MemoryKernel::kPotential, s);
-        for (int i = 0; i < n; ++i) {
-          const float* drow = dblock + static_cast<std::size_t>(i) * n;
-          const float* srow = sblock + static_cast<std::size_t>(i) * n;
-          double acc = 0.0;
-          for (int j = 0; j < n; ++j) {
-            acc += static_cast<double>(drow[j]) * past_mu[j] -
-                   static_cast<double>(srow[j]) * past_sigma[j];
-          }
-          body_rhs[i] -= scale * acc;
-        }
-      }
+      terms.push_back({doublet_memory_->Block(m, bem::MemoryKernel::kPotential, 0),
+                       image ? doublet_memory_->Block(m, bem::MemoryKernel::kPotential, 1) : nullptr,
+                       -scale, mu_hist_[static_cast<std::size_t>(m - 1)].data()});
+      terms.push_back({source_memory_->Block(m, bem::MemoryKernel::kPotential, 0),
+                       image ? source_memory_->Block(m, bem::MemoryKernel::kPotential, 1) : nullptr,
+                       scale, sigma_hist_[static_cast<std::size_t>(m - 1)].data()});
     }
+    Eigen::VectorXd memory = Eigen::VectorXd::Zero(n_body_);
+    bem::AccumulateMemory(terms, n_body_, 1, 1.0, memory.data());
+    body_rhs += memory;
   }
   const Eigen::VectorXd previous = mu_hist_.front();  // mu^(n-1) (zeros at the start)
   // The closing rows' constant: sum_last weight n_x sigma (d phi/dn = sigma) plus extra.
-  Eigen::VectorXd constant(n_strips_);
+  const Eigen::VectorXd constant = ClosingConstant(sigma, extra);
   for (int k = 0; k < n_strips_; ++k) {
-    double c = extra[k], delta_previous = 0.0;
+    double delta_previous = 0.0;
     for (const WeightedPanel& w : strips_[static_cast<std::size_t>(k)].last_row) {
-      c += w.weight * normal_x_[w.panel] * sigma[w.panel];
       delta_previous += w.weight * previous[w.panel];
     }
-    constant[k] = c;
-    rhs[n_body_ + k] = -c - delta_previous / (speed_ * dt_);
+    rhs[n_body_ + k] = -constant[k] - delta_previous / (speed_ * dt_);
   }
   const Eigen::VectorXd x = lu_.solve(rhs);
   // Residual of the closing rows as the pressure condition itself.
@@ -346,11 +413,17 @@ absl::Status UnsteadyLiftingStepper::Step(const Eigen::VectorXd& sigma,
 }
 
 double UnsteadyLiftingStepper::CirculationLiftCoefficient(double reference_area_m2) const {
-  if (wake_hist_.empty() || !(reference_area_m2 > 0.0)) return 0.0;
+  if (wake_hist_.empty()) return 0.0;
+  return CirculationLiftCoefficient(wake_hist_.front(), reference_area_m2);
+}
+
+double UnsteadyLiftingStepper::CirculationLiftCoefficient(const Eigen::VectorXd& wake,
+                                                          double reference_area_m2) const {
+  if (wake.size() != n_strips_ || !(reference_area_m2 > 0.0)) return 0.0;
   double circulation_span = 0.0;
   for (int k = 0; k < n_strips_; ++k) {
     const TrailingEdgeStrip& s = strips_[static_cast<std::size_t>(k)];
-    circulation_span += wake_hist_.front()[k] * std::abs(s.edge[1].y() - s.edge[0].y());
+    circulation_span += wake[k] * std::abs(s.edge[1].y() - s.edge[0].y());
   }
   if (mirror_) circulation_span *= 2.0;
   return 2.0 * circulation_span / (speed_ * reference_area_m2);

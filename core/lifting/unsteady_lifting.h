@@ -93,6 +93,17 @@ class UnsteadyLiftingStepper {
   // then).
   absl::Status Step(const Eigen::VectorXd& sigma, const Eigen::VectorXd& extra);
 
+  // The steady state of the march for constant sigma and extra, in one (N + n) solve (the
+  // history is not touched): every wake row carries the same w, the time derivative vanishes,
+  // and the lag sums of the memory become sum_{m=1..K} c_m T^m with c_m = 1, or with
+  // taper_fraction > 0 the raised cosine of bem::ResponseTransform over the last
+  // taper_fraction of the lags (the forward-speed kernel's 1/t tail oscillates; the source
+  // route's steady force averages it the same way). Returns mu (N values) then w (n values).
+  // InvalidArgument for wrong sizes, non-finite values or taper_fraction outside [0, 1).
+  absl::StatusOr<Eigen::VectorXd> SolveSteady(const Eigen::VectorXd& sigma,
+                                              const Eigen::VectorXd& extra,
+                                              double taper_fraction = 0.0) const;
+
   int steps() const { return steps_; }
   int body_panels() const { return n_body_; }
   int strips() const { return n_strips_; }
@@ -105,6 +116,8 @@ class UnsteadyLiftingStepper {
   // Circulation lift coefficient of the last step: 2 sum_k w_k dy_k / (U S_ref) over the full
   // span (the newest row's strengths: the bound circulation).
   double CirculationLiftCoefficient(double reference_area_m2) const;
+  // The same for given strengths (one per strip, e.g. the tail of SolveSteady's result).
+  double CirculationLiftCoefficient(const Eigen::VectorXd& wake, double reference_area_m2) const;
   double rcond() const { return rcond_; }
 
  private:
@@ -114,6 +127,7 @@ class UnsteadyLiftingStepper {
   bool mirror_ = false;
   std::vector<TrailingEdgeStrip> strips_;
   std::vector<PressureJumpRow> closing_;
+  Eigen::MatrixXd matrix_;  // the (N + n) matrix of a step (backward difference included)
   Eigen::PartialPivLU<Eigen::MatrixXd> lu_;
   double rcond_ = 0.0;
   // wake_rankine_[r]: N x n potential (1/(4 pi) included) of the row of age r, r = 0..K-1.
@@ -129,6 +143,10 @@ class UnsteadyLiftingStepper {
   std::vector<Eigen::VectorXd> sigma_hist_;  // the same for sigma
   std::vector<Eigen::VectorXd> wake_hist_;  // [r] = strengths shed r steps ago, r < K
   Eigen::VectorXd closing_residual_;
+
+  absl::Status CheckStepInput(const Eigen::VectorXd& sigma, const Eigen::VectorXd& extra) const;
+  // The closing rows' constant sum_last w n_x sigma + extra, per strip.
+  Eigen::VectorXd ClosingConstant(const Eigen::VectorXd& sigma, const Eigen::VectorXd& extra) const;
 };
 
 }  // namespace seaway::lifting

@@ -12,6 +12,7 @@
 #include "core/bem/radiation_impulse.h"
 #include "core/bem/response_transform.h"
 #include "core/mesh/clip.h"
+#include "core/motion/transom_steady_flow.h"
 
 namespace seaway::motion {
 namespace {
@@ -20,11 +21,30 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr double kMaxTrimStepRad = 0.02;        // about 1.1 deg per iteration
 constexpr double kMaxHeaveStepFraction = 0.01;  // of the hull's length per iteration
 
+bool HasTransom(const mesh::PanelMesh& wetted) {
+  if (wetted.transom_edge().empty()) return false;
+  for (const mesh::Panel& p : wetted.panels()) {
+    if (p.tag == mesh::PanelTag::kTransom) return true;
+  }
+  return false;
+}
+
 // Heave force and pitch moment (about the body origin at (0, 0, heave)) of the steady linear
 // disturbance pressure at speed u on `wetted` (earth-aligned frame).
 absl::StatusOr<Eigen::Vector2d> SteadyForce(const mesh::PanelMesh& wetted, const mesh::Attitude& att,
                                             double u, const CalmWaterOptions& o) {
   if (u == 0.0) return Eigen::Vector2d::Zero();
+  if (o.transom_model && HasTransom(wetted)) {
+    TransomSteadyOptions to;
+    to.time_step_s = o.time_step_s;
+    to.memory_steps = o.memory_steps;
+    to.gravity_m_s2 = o.gravity_m_s2;
+    to.density_kg_m3 = o.density_kg_m3;
+    to.threads = o.threads;
+    absl::StatusOr<TransomSteadyFlow> flow = SolveTransomSteadyFlow(wetted, att.heave_m, u, to);
+    if (!flow.ok()) return flow.status();
+    return Eigen::Vector2d(flow->heave_force_n, flow->pitch_moment_nm);
+  }
   bem::InfluenceTableOptions to;
   to.speed_m_s = u;
   to.time_step_s = o.time_step_s;

@@ -7,7 +7,8 @@
 // hydrostatic stiffness only, so it is relaxed (halved whenever the step grows) and capped
 // (1.1 deg of trim and 1% of the hull's length of heave per iteration).
 //
-// The steady disturbance is the large-time step response of the surge velocity problem (body
+// With CalmWaterOptions::transom_model and a transom, see that option. Otherwise:
+// the steady disturbance is the large-time step response of the surge velocity problem (body
 // condition d phi/dn = U n_1 from t = 0, bem/radiation_impulse.h): the linear pressure
 //   p_i = -rho (d/dt - U d/dx) phi_i = -rho U [ -U (V sigma_inf)_i + int_0^T taper b_i dt ]
 // per panel (V the Rankine x-velocity, b the memory part's pressure rate of the surge impulse
@@ -43,6 +44,11 @@ struct CalmWaterOptions {
   double heave_tolerance_m = 0.0;   // 0 = 1e-4 of the hull's length
   double trim_tolerance_rad = 1e-4;
   int threads = 0;                  // table build threads, 0 = all
+  // The transom model (issue 6): when the wetted hull at an attitude carries a transom (tagged
+  // face and edge), its steady disturbance comes from the source-doublet solver with the dry
+  // transom and the shed wake (lifting/unsteady_lifting.h, steady state in one solve, lag sums
+  // tapered as the source route's record) instead of the source route. Off: unchanged.
+  bool transom_model = false;
   absl::Status Validate() const;
 };
 

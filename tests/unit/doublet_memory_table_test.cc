@@ -154,6 +154,37 @@ TEST(DoubletMemoryTableTest, HalfMeshImagesReproduceTheFullMesh) {
   EXPECT_LT(worst, 1e-6);  // float32 rounding of the sums' terms
 }
 
+// The doublet potentials built with the source tables (BuildMemoryTables' second output) and
+// the potential-only doublet build equal the full doublet build's potential kinds bit for bit
+// (the same panel integrals, contracted the same way); their velocity kinds are zero.
+TEST(DoubletMemoryTableTest, PotentialOnlyBuildsMatchTheFullBuild) {
+  const mesh::PanelMesh box = SubmergedBox(true);
+  MemoryTableOptions o = Options();
+  auto full = BuildDoubletMemoryTables(box, o);
+  ASSERT_TRUE(full.ok());
+  MemoryTables with_sources;
+  auto sources = BuildMemoryTables(box, o, {}, &with_sources);
+  ASSERT_TRUE(sources.ok());
+  o.doublet_velocities = false;
+  auto potential_only = BuildDoubletMemoryTables(box, o);
+  ASSERT_TRUE(potential_only.ok());
+  for (const MemoryTables* t : {&with_sources, &*potential_only}) {
+    EXPECT_TRUE(t->layout().doublet);
+    EXPECT_FALSE(t->layout().normal_velocity_kinds);
+    for (int m = 1; m <= o.lags; ++m) {
+      for (int s = 0; s < 2; ++s) {
+        for (MemoryKernel k : {MemoryKernel::kPotential, MemoryKernel::kPotentialDt}) {
+          const float* a = full->Block(m, k, s);
+          const float* b = t->Block(m, k, s);
+          for (int q = 0; q < box.panel_count() * box.panel_count(); ++q) ASSERT_EQ(a[q], b[q]);
+        }
+        const float* v = t->Block(m, MemoryKernel::kNormalVelocity, s);
+        for (int q = 0; q < box.panel_count() * box.panel_count(); ++q) ASSERT_EQ(v[q], 0.0f);
+      }
+    }
+  }
+}
+
 TEST(DoubletMemoryTableTest, FileFormatOneRefusesDoubletTables) {
   const mesh::PanelMesh box = SubmergedBox(true);
   MemoryTableOptions o = Options();

@@ -146,7 +146,17 @@ TEST(UnsteadyLiftingTest, FreeSurfaceMemoryTurnsTheImpulsiveImageIntoARigidWall)
     const Eigen::VectorXd sigma = StreamSources(foil.surface, u);
     const Eigen::VectorXd extra = Eigen::VectorXd::Zero(static_cast<int>(foil.surface.strips.size()));
     for (int n = 0; n < 3 * rows; ++n) EXPECT_TRUE(stepper->Step(sigma, extra).ok());
-    return stepper->CirculationLiftCoefficient(foil.planform_area_m2);
+    // The one-solve steady state equals the end of the march (3 K steps) to the march's own
+    // convergence, which is slow at the end (the wake's starting vortex recedes like 1/t):
+    // measured 1.3e-5 (no memory) and 7.9e-5 (memory) relative; bound 3e-4.
+    auto steady_state = stepper->SolveSteady(sigma, extra);
+    EXPECT_TRUE(steady_state.ok()) << steady_state.status();
+    const double cl = stepper->CirculationLiftCoefficient(foil.planform_area_m2);
+    const double cl_steady = stepper->CirculationLiftCoefficient(
+        steady_state->tail(static_cast<int>(foil.surface.strips.size())), foil.planform_area_m2);
+    std::printf("  memory %d: march end C_L %.6f, one-solve steady state %.6f\n", memory ? 1 : 0, cl, cl_steady);
+    EXPECT_NEAR(cl_steady, cl, 3e-4 * std::abs(cl));
+    return cl;
   };
   auto steady = [&](bem::FreeSurfaceImage image) {
     SteadyLiftingOptions so;

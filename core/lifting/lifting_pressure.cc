@@ -1,0 +1,25 @@
+#include "core/lifting/lifting_pressure.h"
+
+namespace seaway::lifting {
+
+Eigen::VectorXd SteadyDynamicPressure(const LiftingSurface& surface, const SurfaceGradient& gradient,
+                                      const Eigen::VectorXd& mu, const Eigen::VectorXd& sigma,
+                                      double speed_m_s, double density_kg_m3,
+                                      const std::vector<double>& last_row_pressure_pa) {
+  const mesh::PanelMesh& body = surface.body;
+  const int n = body.panel_count();
+  Eigen::VectorXd p(n);
+  for (int i = 0; i < n; ++i) {
+    const double dphidx = gradient.Apply(i, mu).x() +
+                          body.geometry()[static_cast<std::size_t>(i)].normal.x() * sigma[i];
+    p[i] = density_kg_m3 * speed_m_s * dphidx;
+  }
+  if (last_row_pressure_pa.size() == surface.strips.size()) {
+    for (std::size_t k = 0; k < surface.strips.size(); ++k) {
+      for (const WeightedPanel& w : surface.strips[k].last_row) p[w.panel] = last_row_pressure_pa[k];
+    }
+  }
+  return p;
+}
+
+}  // namespace seaway::lifting

@@ -1,0 +1,27 @@
+#pragma once
+// Linear pressures of a source-doublet (Morino) solution on its body panels
+// (unsteady_lifting.h): the steady dynamic pressure p = rho U dphi/dx (the linear Bernoulli
+// term -rho (d/dt - U d/dx) phi with d/dt = 0), dphi/dx from the tangential gradient of mu
+// (SurfaceGradient: phi = mu on the fluid side) plus the normal part n_x sigma.
+//
+// The last-row panels of the strips are where the closing condition fixed the pressure; the
+// gradient through hull neighbours alone does not see the steep change into the wake there, so
+// their pressure is taken from the condition instead when `last_row_pressure_pa` is given (one
+// value per strip, Pa; for a dry transom rho g z of the last row, making the total pressure
+// atmospheric).
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "core/lifting/lifting_surface.h"
+#include "core/lifting/surface_gradient.h"
+
+namespace seaway::lifting {
+
+// mu, sigma: per body panel (m^2/s, m/s). Returns Pa per body panel.
+Eigen::VectorXd SteadyDynamicPressure(const LiftingSurface& surface, const SurfaceGradient& gradient,
+                                      const Eigen::VectorXd& mu, const Eigen::VectorXd& sigma,
+                                      double speed_m_s, double density_kg_m3,
+                                      const std::vector<double>& last_row_pressure_pa = {});
+
+}  // namespace seaway::lifting

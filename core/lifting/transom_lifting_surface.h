@@ -1,0 +1,47 @@
+#pragma once
+// A wetted hull with a dry transom as a lifting body (issue 6; docs/transom.md): the input of
+// the time-domain source-doublet solver (unsteady_lifting.h).
+//
+// Model. The transom face (panels tagged PanelTag::kTransom) runs dry and is removed: the
+// hull surface is open there. The flow leaves the transom edge (PanelMesh::transom_edge(), the
+// face's boundary with the shell) along a wake sheet swept aft from each edge segment (the
+// segment translated in -x: flat in the body-linear sense, its normal taken with z >= 0). With
+// Morino's internal potential zero, the region inside the hull and behind the transom above the
+// sheet (the hollow) carries zero perturbation potential, so the hull doublet sheet continues
+// into the wake sheet: the wake strength at the edge equals the last-row panel's mu, with the
+// sign that makes the two sheets' normals agree (weight = sign(n_panel . n_wake), i.e. -1 for a
+// bottom panel under a wake of normal +z). The closing condition at each last-row panel is
+// atmospheric pressure, p = 0 (the paper's Eq. 9; trailing_edge_condition.h with the
+// hydrostatic -g z / U and the incident wave added by the caller).
+//
+// Strips: one per transom-edge segment whose shell panel is found and has a panel ahead (the
+// neighbour across the side opposite the edge); segments lying on the waterline are skipped.
+// Not handled: a segment whose shell panel is a triangle (no opposite side; refused), several
+// transoms, wake sheets leaving vertical chines above the edge.
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "absl/status/statusor.h"
+#include "core/lifting/lifting_surface.h"
+#include "core/mesh/panel_mesh.h"
+
+namespace seaway::lifting {
+
+struct TransomLiftingSurface {
+  LiftingSurface surface;             // the hull without its transom face, and the strips
+  std::vector<int> wetted_panel;      // per surface panel: its index in the wetted mesh
+  std::vector<double> last_row_z_m;   // per strip: z of the last-row panel's centroid
+  std::vector<double> last_row_weight;  // per strip: the station weight (+1 or -1)
+
+  // The closing rows' hydrostatic term for atmospheric pressure at the last row: with the
+  // station weight w, p / (rho U) = w row - g z / U, so extra_k = -w g z_k / U (m/s; U > 0).
+  Eigen::VectorXd HydrostaticClosingTerm(double speed_m_s, double gravity_m_s2) const;
+};
+
+// Errors: FailedPrecondition when the mesh has no transom (no tagged panels or no edge) or a
+// segment's shell panel is a triangle or has no panel ahead (the message names the 1-based
+// segment and panel); InvalidArgument for about_x0 symmetry.
+absl::StatusOr<TransomLiftingSurface> MakeTransomLiftingSurface(const mesh::PanelMesh& wetted);
+
+}  // namespace seaway::lifting

@@ -1,0 +1,73 @@
+#include "core/motion/transom_steady_flow.h"
+
+#include <vector>
+
+#include "absl/strings/str_format.h"
+#include "core/bem/hydrodynamic_coefficients.h"
+#include "core/bem/memory_table.h"
+#include "core/lifting/lifting_pressure.h"
+#include "core/lifting/surface_gradient.h"
+#include "core/lifting/transom_lifting_surface.h"
+#include "core/lifting/unsteady_lifting.h"
+
+namespace seaway::motion {
+
+absl::StatusOr<TransomSteadyFlow> SolveTransomSteadyFlow(const mesh::PanelMesh& wetted,
+                                                         double heave_m, double u,
+                                                         const TransomSteadyOptions& o) {
+  if (!(u > 0.0 && u <= 100.0)) {
+    return absl::InvalidArgumentError(
+        absl::StrFormat("transom steady flow: speed %g m/s: must be in (0, 100]", u));
+  }
+  absl::StatusOr<lifting::TransomLiftingSurface> tl = lifting::MakeTransomLiftingSurface(wetted);
+  if (!tl.ok()) return tl.status();
+  const lifting::LiftingSurface& surface = tl->surface;
+  bem::MemoryTableOptions mo;
+  mo.speed_m_s = u;
+  mo.time_step_s = o.time_step_s;
+  mo.lags = o.memory_steps;
+  mo.gravity_m_s2 = o.gravity_m_s2;
+  mo.time_derivatives = false;
+  mo.threads = o.threads;
+  bem::MemoryTables doublets;  // the potential kinds, from the same panel integrals
+  absl::StatusOr<bem::MemoryTables> sources = bem::BuildMemoryTables(surface.body, mo, {}, &doublets);
+  if (!sources.ok()) return sources.status();
+  const bem::MemoryTableView source_view = sources->view(), doublet_view = doublets.view();
+  lifting::UnsteadyLiftingOptions lo;
+  lo.speed_m_s = u;
+  lo.time_step_s = o.time_step_s;
+  lo.wake_rows = o.memory_steps;
+  lo.source_memory = &source_view;
+  lo.doublet_memory = &doublet_view;
+  lo.gravity_m_s2 = o.gravity_m_s2;
+  lo.threads = o.threads;
+  absl::StatusOr<lifting::UnsteadyLiftingStepper> stepper =
+      lifting::UnsteadyLiftingStepper::Create(surface, lo);
+  if (!stepper.ok()) return stepper.status();
+  const int n = surface.body.panel_count();
+  Eigen::VectorXd sigma(n);
+  for (int j = 0; j < n; ++j) sigma[j] = u * surface.body.geometry()[static_cast<std::size_t>(j)].normal.x();
+  absl::StatusOr<Eigen::VectorXd> x = stepper->SolveSteady(
+      sigma, tl->HydrostaticClosingTerm(u, o.gravity_m_s2), bem::kDefaultTaperFraction);
+  if (!x.ok()) return x.status();
+  std::vector<double> last_row_pressure;  // atmospheric total pressure at the last row
+  for (double z : tl->last_row_z_m) last_row_pressure.push_back(o.density_kg_m3 * o.gravity_m_s2 * z);
+  const lifting::SurfaceGradient gradient(surface.body);
+  TransomSteadyFlow flow;
+  flow.pressure_pa = lifting::SteadyDynamicPressure(surface, gradient, x->head(n), sigma, u,
+                                                    o.density_kg_m3, last_row_pressure);
+  flow.wake_strength = x->tail(static_cast<int>(surface.strips.size()));
+  flow.body_panels = n;
+  flow.strips = static_cast<int>(surface.strips.size());
+  const double halves = surface.body.symmetry().about_y0 ? 2.0 : 1.0;
+  for (int i = 0; i < n; ++i) {
+    const mesh::PanelGeometry& g = surface.body.geometry()[static_cast<std::size_t>(i)];
+    const Eigen::Vector3d df = -flow.pressure_pa(i) * g.area * g.normal;
+    const Eigen::Vector3d arm = g.centroid - Eigen::Vector3d(0.0, 0.0, heave_m);
+    flow.heave_force_n += halves * df.z();
+    flow.pitch_moment_nm += halves * (arm.z() * df.x() - arm.x() * df.z());
+  }
+  return flow;
+}
+
+}  // namespace seaway::motion

@@ -1,0 +1,44 @@
+#pragma once
+// The steady disturbance of a hull with a DRY transom at forward speed (issue 6): the
+// source-doublet solver of core/lifting/unsteady_lifting.h on the hull without its transom
+// face, the wake shed at the transom edge and atmospheric pressure at the last panel row
+// (core/lifting/transom_lifting_surface.h), in its steady state (one solve; the memory's lag
+// sums tapered as the source route's record, bem::kDefaultTaperFraction), and the linear
+// dynamic pressure rho U dphi/dx integrated over the hull (lifting_pressure.h).
+// Used by the calm-water iteration (calm_water.h, CalmWaterOptions::transom_model).
+//
+// Frame: as calm_water.h: the wetted mesh at the attitude (earth-aligned axes), forces about
+// the body origin's current position (0, 0, heave).
+
+#include <Eigen/Core>
+
+#include "absl/status/statusor.h"
+#include "core/mesh/panel_mesh.h"
+
+namespace seaway::motion {
+
+struct TransomSteadyOptions {
+  double time_step_s = 0.05;  // of the tables and the wake rows (U dt long), (0, 100] s
+  int memory_steps = 100;     // K: lags and wake rows
+  double gravity_m_s2 = 9.81;
+  double density_kg_m3 = 1025.0;
+  int threads = 0;
+};
+
+struct TransomSteadyFlow {
+  double heave_force_n = 0.0;    // dynamic, full hull, N (positive up)
+  double pitch_moment_nm = 0.0;  // about (0, 0, heave), N m (positive bow down)
+  Eigen::VectorXd pressure_pa;   // linear dynamic pressure per panel of the dry-transom body
+  Eigen::VectorXd wake_strength; // per strip, m^2/s
+  int body_panels = 0;
+  int strips = 0;
+};
+
+// wetted: the wetted hull at the attitude, with its transom (tags and edge). speed_m_s > 0.
+// Errors: those of MakeTransomLiftingSurface (FailedPrecondition without a transom), of the
+// table builds and of the solver.
+absl::StatusOr<TransomSteadyFlow> SolveTransomSteadyFlow(const mesh::PanelMesh& wetted,
+                                                         double heave_m, double speed_m_s,
+                                                         const TransomSteadyOptions& options);
+
+}  // namespace seaway::motion
