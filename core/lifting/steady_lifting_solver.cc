@@ -11,30 +11,15 @@
 #include "absl/strings/str_format.h"
 #include "core/lifting/doublet_panel.h"
 #include "core/lifting/trailing_edge_condition.h"
+#include "core/lifting/wake_geometry.h"
 
 namespace seaway::lifting {
 namespace {
 
 using Eigen::Vector3d;
 
-// The reflection y -> -y (the stored half's mirror image).
-Vector3d MirrorY(const Vector3d& p) { return {p.x(), -p.y(), p.z()}; }
-
 double Seconds(std::chrono::steady_clock::time_point since) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
-}
-
-// Runs fn(i) for i in [0, n) on `threads` threads (rows of a matrix: independent).
-template <typename Fn>
-void ParallelFor(int n, int threads, Fn&& fn) {
-  std::atomic<int> next{0};
-  auto work = [&]() {
-    for (int i = next.fetch_add(1); i < n; i = next.fetch_add(1)) fn(i);
-  };
-  std::vector<std::thread> pool;
-  for (int t = 1; t < threads; ++t) pool.emplace_back(work);
-  work();
-  for (std::thread& th : pool) th.join();
 }
 
 // A flat panel given by its corners (quad or triangle), for the integrals.
@@ -157,11 +142,7 @@ absl::StatusOr<SteadyLiftingSolution> SolveSteadyLifting(const LiftingSurface& s
     while (start < wake_length) {
       const double end = std::min(start + length, wake_length);
       FlatPanel p;
-      const Vector3d e0 = s.edge[0], e1 = s.edge[1];
-      p.corners = {e0 - start * Vector3d::UnitX(), e0 - end * Vector3d::UnitX(),
-                   e1 - end * Vector3d::UnitX(), e1 - start * Vector3d::UnitX()};
-      const Vector3d n = (p.corners[2] - p.corners[0]).cross(p.corners[3] - p.corners[1]);
-      if (n.z() < 0.0) std::swap(p.corners[1], p.corners[3]);  // wake normal +z
+      p.corners = WakePanel(s, start, end);
       strip_wake.push_back(p);
       start = end;
       length *= options.wake_growth;

@@ -10,6 +10,7 @@
 #include "core/bem/memory_convolution.h"
 #include "core/green/transient_doublet_panel.h"
 #include "core/lifting/doublet_panel.h"
+#include "core/lifting/wake_geometry.h"
 
 namespace seaway::lifting {
 namespace {
@@ -17,30 +18,6 @@ namespace {
 using Eigen::Vector3d;
 
 constexpr double kFourPi = 4.0 * 3.14159265358979323846;
-
-Vector3d MirrorY(const Vector3d& p) { return {p.x(), -p.y(), p.z()}; }
-
-template <typename Fn>
-void ParallelFor(int n, int threads, Fn&& fn) {
-  std::atomic<int> next{0};
-  auto work = [&]() {
-    for (int i = next.fetch_add(1); i < n; i = next.fetch_add(1)) fn(i);
-  };
-  std::vector<std::thread> pool;
-  for (int t = 1; t < threads; ++t) pool.emplace_back(work);
-  work();
-  for (std::thread& th : pool) th.join();
-}
-
-// The wake panel of strip `strip` between start and end metres behind the edge, normal +z.
-std::array<Vector3d, 4> WakePanel(const TrailingEdgeStrip& strip, double start, double end) {
-  const Vector3d e0 = strip.edge[0], e1 = strip.edge[1];
-  std::array<Vector3d, 4> c = {e0 - start * Vector3d::UnitX(), e0 - end * Vector3d::UnitX(),
-                               e1 - end * Vector3d::UnitX(), e1 - start * Vector3d::UnitX()};
-  const Vector3d n = (c[2] - c[0]).cross(c[3] - c[1]);
-  if (n.z() < 0.0) std::swap(c[1], c[3]);
-  return c;
-}
 
 // The y-mirror of a panel, corners reversed so its normal is the mirrored normal.
 std::array<Vector3d, 4> MirroredPanel(const std::array<Vector3d, 4>& c) {

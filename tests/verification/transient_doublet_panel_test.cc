@@ -18,6 +18,8 @@
 
 #include <gtest/gtest.h>
 
+#include "tests/support/split_mix_random.h"
+
 #include <Eigen/Geometry>
 
 #include <algorithm>
@@ -44,21 +46,7 @@ constexpr double kFiniteDifferenceBound = 2e-5;
 constexpr double kIntegralTolerance = 1e-11;
 constexpr int kCases = 160;
 
-class Random {
- public:
-  explicit Random(std::uint64_t seed) : state_(seed) {}
-  double Uniform() {
-    std::uint64_t z = (state_ += 0x9E3779B97F4A7C15ull);
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-    z ^= z >> 31;
-    return static_cast<double>(z >> 11) * 0x1.0p-53;
-  }
-  double In(double lo, double hi) { return lo + (hi - lo) * Uniform(); }
-
- private:
-  std::uint64_t state_;
-};
+using Random = test_support::SplitMixRandom;
 
 struct Case {
   TransientPanel panel;

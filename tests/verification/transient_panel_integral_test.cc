@@ -7,6 +7,8 @@
 
 #include <gtest/gtest.h>
 
+#include "tests/support/split_mix_random.h"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -55,23 +57,7 @@ constexpr double kMaxCappedFraction = 0.04;
 // Evaluations of the point kernel per leaf are at most 8 x 8.
 constexpr int kMaxEvaluationsPerLeaf = kTransientPanelMaxOrder * kTransientPanelMaxOrder;
 
-// Deterministic uniform numbers in [0, 1) (SplitMix64), independent of the standard library's
-// distribution algorithms.
-class Random {
- public:
-  explicit Random(std::uint64_t seed) : state_(seed) {}
-  double Uniform() {
-    std::uint64_t z = (state_ += 0x9E3779B97F4A7C15ull);
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-    z ^= z >> 31;
-    return static_cast<double>(z >> 11) * 0x1.0p-53;
-  }
-  int Index(int n) { return std::min(n - 1, static_cast<int>(Uniform() * n)); }
-
- private:
-  std::uint64_t state_;
-};
+using Random = test_support::SplitMixRandom;
 
 // Panel shapes in their own plane, diameter about 1 (scaled by h): square, skewed convex quad,
 // triangle, thin quad of aspect 5, trapezoid.
