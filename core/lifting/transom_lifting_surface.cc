@@ -9,6 +9,12 @@
 #include "absl/strings/str_format.h"
 
 namespace seaway::lifting {
+namespace {
+
+// Edge segments shorter than this fraction of the longest shed no strip.
+constexpr double kMinSegmentFraction = 0.25;
+
+}  // namespace
 
 absl::StatusOr<TransomLiftingSurface> MakeTransomLiftingSurface(const mesh::PanelMesh& wetted) {
   if (wetted.symmetry().about_x0) {
@@ -41,12 +47,21 @@ absl::StatusOr<TransomLiftingSurface> MakeTransomLiftingSurface(const mesh::Pane
   }
   double size = 0.0;
   for (const Eigen::Vector3d& v : wetted.vertices()) size = std::max(size, v.cwiseAbs().maxCoeff());
+  double longest = 0.0;
+  for (const mesh::Edge& e : wetted.transom_edge()) {
+    longest = std::max(longest, (wetted.vertices()[static_cast<std::size_t>(e[1])] -
+                                 wetted.vertices()[static_cast<std::size_t>(e[0])]).norm());
+  }
   const auto& geometry = body.geometry();
   for (std::size_t s = 0; s < wetted.transom_edge().size(); ++s) {
     const mesh::Edge& e = wetted.transom_edge()[s];
     Eigen::Vector3d a = wetted.vertices()[static_cast<std::size_t>(e[0])];
     Eigen::Vector3d b = wetted.vertices()[static_cast<std::size_t>(e[1])];
     if (std::abs(a.z()) <= 1e-9 * size && std::abs(b.z()) <= 1e-9 * size) continue;  // waterline
+    // A sliver left by the clip where the edge meets the waterline: its panel's closing
+    // condition would sit at a point of no extent (measured: such a seventh strip on the PHF
+    // made the steady force jump by tens of kN between clips millimetres apart).
+    if ((b - a).norm() < kMinSegmentFraction * longest) continue;
     auto it = sides.find({std::min(e[0], e[1]), std::max(e[0], e[1])});
     if (it == sides.end() || it->second.empty()) {
       return absl::FailedPreconditionError(absl::StrFormat(

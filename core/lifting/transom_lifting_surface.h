@@ -15,7 +15,9 @@
 // hydrostatic -g z / U and the incident wave added by the caller).
 //
 // Strips: one per transom-edge segment whose shell panel is found and has a panel ahead (the
-// neighbour across the side opposite the edge); segments lying on the waterline are skipped.
+// neighbour across the side opposite the edge); segments lying on the waterline, and slivers
+// shorter than a quarter of the longest segment (left by the clip where the edge meets the
+// waterline), are skipped.
 // Not handled: a segment whose shell panel is a triangle (no opposite side; refused), several
 // transoms, wake sheets leaving vertical chines above the edge.
 

@@ -3,6 +3,7 @@
 //   - the built-in PHF loses exactly its 20 transom panels, gets one strip per submerged edge
 //     segment (6), each with the shell panel at the edge and the one ahead of it, weights -1
 //     (bottom panels below a wake of normal +z), the hydrostatic closing term -w g z / U;
+//   - a sliver of the edge left by the clip at the waterline sheds no strip;
 //   - a hull without a transom is refused with FailedPrecondition;
 //   - the surface gradient is exact for a linear function on a flat mesh (here a plane of
 //     quads and a half mesh whose mirror neighbours carry the symmetric class) and first order
@@ -59,6 +60,28 @@ TEST(TransomLiftingSurfaceTest, PhfDryTransomAndStrips) {
   for (int k = 0; k < extra.size(); ++k) {
     EXPECT_DOUBLE_EQ(extra[k], 9.81 * t->last_row_z_m[static_cast<std::size_t>(k)] / 10.0);
   }
+}
+
+// Trimmed 0.0055 rad bow up, the clip leaves a sliver of the transom edge at the waterline
+// (a seventh segment, 0.151 m long against 0.83-0.85 m for the others): it sheds no strip.
+TEST(TransomLiftingSurfaceTest, WaterlineSliverShedsNoStrip) {
+  auto hull = mesh::MakeBuiltinHull("phf:panels=800");
+  ASSERT_TRUE(hull.ok());
+  mesh::Attitude a;
+  a.trim_rad = -0.0055;
+  auto w = mesh::ClipAtWaterplane(hull->surface, a);
+  ASSERT_TRUE(w.ok());
+  int submerged = 0;
+  for (const mesh::Edge& e : w->transom_edge()) {
+    submerged += w->vertices()[static_cast<std::size_t>(e[0])].z() < -1e-6 ||
+                 w->vertices()[static_cast<std::size_t>(e[1])].z() < -1e-6;
+  }
+  auto t = MakeTransomLiftingSurface(*w);
+  ASSERT_TRUE(t.ok()) << t.status();
+  std::printf("trimmed PHF: %zu edge segments (%d submerged), %zu strips\n", w->transom_edge().size(),
+              submerged, t->surface.strips.size());
+  EXPECT_EQ(submerged, 7);
+  EXPECT_EQ(t->surface.strips.size(), 6u);
 }
 
 TEST(TransomLiftingSurfaceTest, HullWithoutTransomIsRefused) {
