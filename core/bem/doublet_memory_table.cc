@@ -83,9 +83,7 @@ absl::StatusOr<MemoryTables> BuildDoubletMemoryTables(const mesh::PanelMesh& wet
   const bool velocities = options.doublet_velocities;
   tables.data_.assign(static_cast<std::size_t>(n) * n * kinds * images * lags, 0.0f);
 
-  green::TransientPanelOptions panel_options;
-  panel_options.tolerance = options.panel_tolerance;
-  panel_options.max_subpanels = options.max_subpanels;
+  const green::TransientPanelOptions panel_options = internal::PanelOptionsFor(options);
   green::TransientSegmentOptions segment_options;
   segment_options.tolerance = options.panel_tolerance;
   float* const data = tables.data_.data();

@@ -124,9 +124,7 @@ absl::StatusOr<MemoryTables> BuildMemoryTables(const mesh::PanelMesh& wetted,
     doublet_data = doublets.data_.data();
   }
 
-  green::TransientPanelOptions panel_options;
-  panel_options.tolerance = options.panel_tolerance;
-  panel_options.max_subpanels = options.max_subpanels;
+  const green::TransientPanelOptions panel_options = internal::PanelOptionsFor(options);
   float* const data = tables.data_.data();
   const double dt = options.time_step_s;
   const double u = options.speed_m_s;
@@ -206,6 +204,13 @@ absl::StatusOr<MemoryTables> BuildMemoryTables(const mesh::PanelMesh& wetted,
 }
 
 namespace internal {
+
+green::TransientPanelOptions PanelOptionsFor(const MemoryTableOptions& options) {
+  green::TransientPanelOptions o;
+  o.tolerance = options.panel_tolerance;
+  o.max_subpanels = options.max_subpanels;
+  return o;
+}
 
 absl::Status CheckMemoryBuild(const char* caller, const mesh::PanelMesh& wetted,
                               const MemoryTableOptions& options, MemoryBuildShape* shape) {

@@ -32,6 +32,9 @@ absl::Status CheckMemoryBuild(const char* caller, const mesh::PanelMesh& wetted,
 // element [s * N + j].
 std::vector<green::TransientPanel> PrepareImagePanels(const mesh::PanelMesh& wetted, int images);
 
+// The panel rule's options of a build (tolerance and sub-panel cap from the table options).
+green::TransientPanelOptions PanelOptionsFor(const MemoryTableOptions& options);
+
 // Per-worker totals, merged into the summary.
 struct MemoryWorkerTotals {
   std::int64_t integrals = 0;
