@@ -20,6 +20,11 @@
 //   K = 100, Fn 0.3:      26.3 s, 506.9 MB, 10.5 evals/integral,    0 capped, 0.073
 // (later lags cost more at U = 0: the kernel oscillates faster; without time_derivatives the
 // size halves; the time should barely change, the kernel calls being the same: not measured.)
+// Doublet tables (issue 6), same machine idle, Fn 0.3, with the time-derivative kinds, measured
+// at 607a2d4: Build/10/3 2.48 s, Build/100/3 26.73 s; SourceAndDoubletPotentialBuild/10/3
+// 2.46 s, /100/3 27.38 s (the doublet potentials from the same integrals: 1.02 x);
+// DoubletBuild/10/3 (with the velocity kinds' edge integrals) 9.95 s, 42.4 evaluations per
+// pair (4.0 x).
 // Run only the short ones with --benchmark_filter='Build/10/|Tolerance'.
 #include <benchmark/benchmark.h>
 
