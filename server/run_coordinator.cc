@@ -346,29 +346,31 @@ absl::Status RunCoordinator::Replay(const storage::RunRecordRow& row, RunStream&
   return absl::OkStatus();
 }
 
-absl::StatusOr<v1::RunRecord> RunCoordinator::Get(const v1::GetRunRequest& request) {
-  if (request.run_id().empty()) {
+absl::StatusOr<DecodedRun> RunCoordinator::LoadRun(const std::string& run_id,
+                                                   storage::RunRecordRow* row) {
+  if (run_id.empty()) {
     return absl::InvalidArgumentError(
         "run_id: empty; give the full run id or a unique prefix of at least 8 hex characters");
   }
-  absl::StatusOr<storage::RunRecordRow> row = runs_->Get(request.run_id());
-  if (!row.ok()) return row.status();
-  absl::StatusOr<DecodedRun> run = DecodeRunRow(*row);
+  absl::StatusOr<storage::RunRecordRow> found = runs_->Get(run_id);
+  if (!found.ok()) return found.status();
+  *row = *std::move(found);
+  return DecodeRunRow(*row);
+}
+
+absl::StatusOr<v1::RunRecord> RunCoordinator::Get(const v1::GetRunRequest& request) {
+  storage::RunRecordRow row;
+  absl::StatusOr<DecodedRun> run = LoadRun(request.run_id(), &row);
   if (!run.ok()) return run.status();
-  return ToRunRecord(*row, *run);
+  return ToRunRecord(row, *run);
 }
 
 absl::StatusOr<v1::AnalyseRunResponse> RunCoordinator::Analyse(
     const v1::AnalyseRunRequest& request) {
-  if (request.run_id().empty()) {
-    return absl::InvalidArgumentError(
-        "run_id: empty; give the full run id or a unique prefix of at least 8 hex characters");
-  }
-  absl::StatusOr<storage::RunRecordRow> row = runs_->Get(request.run_id());
-  if (!row.ok()) return row.status();
-  absl::StatusOr<DecodedRun> run = DecodeRunRow(*row);
+  storage::RunRecordRow row;
+  absl::StatusOr<DecodedRun> run = LoadRun(request.run_id(), &row);
   if (!run.ok()) return run.status();
-  return AnalyseDecodedRun(request, row->summary.id, *run);
+  return AnalyseDecodedRun(request, row.summary.id, *run);
 }
 
 absl::StatusOr<v1::ListRunsResponse> RunCoordinator::List(const v1::ListRunsRequest& request) {

@@ -19,12 +19,15 @@
 // and nothing runs. Roll or yaw free at a non-zero trim: INVALID_ARGUMENT (stored_hull.h). The
 // header and the stored run carry the attitude used.
 
+#include <string>
+
 #include "absl/status/status.h"
 #include "absl/status/statusor.h"
 #include "seaway/v1/run_analysis.pb.h"
 #include "seaway/v1/runs.pb.h"
 #include "server/calm_water_coordinator.h"
 #include "server/run_executor.h"
+#include "server/run_record.h"
 #include "storage/hull_store.h"
 #include "storage/run_store.h"
 
@@ -65,6 +68,9 @@ class RunCoordinator {
   absl::StatusOr<v1::AnalyseRunResponse> Analyse(const v1::AnalyseRunRequest& request);
 
  private:
+  // The stored run `run_id` (full id or unique prefix) into *row, decoded. INVALID_ARGUMENT for
+  // an empty id, the store's errors, DATA_LOSS for a damaged record.
+  absl::StatusOr<DecodedRun> LoadRun(const std::string& run_id, storage::RunRecordRow* row);
   absl::Status Replay(const storage::RunRecordRow& row, RunStream& stream);
   // Sets spec->tables.attitude for CALM_WATER (and `used` for every kind).
   absl::Status ResolveAttitude(const StoredHull& hull, RunSpec* spec, RunStream& stream,

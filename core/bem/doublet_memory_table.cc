@@ -1,15 +1,14 @@
 #include "core/bem/doublet_memory_table.h"
 
-#include <Eigen/Geometry>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <map>
 #include <utility>
 #include <vector>
 
 #include "core/bem/memory_table_builder.h"
 #include "core/green/transient_doublet_panel.h"
+#include "core/mesh/panel_sides.h"
 
 namespace seaway::bem {
 namespace {
@@ -32,29 +31,37 @@ struct EdgeSet {
 };
 
 // The unique edges of image s: panel j's corner order is its vertex order (s = 0) or the
-// reversed order of the mirrored vertices (s = 1, as PanelMesh::Mirrored).
+// reversed order of the mirrored vertices (s = 1, as PanelMesh::Mirrored), so the image uses
+// every edge the other way round.
 EdgeSet UniqueEdges(const mesh::PanelMesh& wetted, int s) {
   EdgeSet set;
-  std::map<std::pair<int, int>, int> index;
   auto position = [&](int v) {
     Eigen::Vector3d q = wetted.vertices()[static_cast<std::size_t>(v)];
     if (s == 1) q.y() = -q.y();
     return q;
   };
-  set.uses.resize(static_cast<std::size_t>(wetted.panel_count()));
-  for (int j = 0; j < wetted.panel_count(); ++j) {
-    const mesh::Panel& panel = wetted.panels()[static_cast<std::size_t>(j)];
-    const int count = panel.corner_count();
-    for (int c = 0; c < count; ++c) {
-      int u = panel.vertices[static_cast<std::size_t>(c)];
-      int v = panel.vertices[static_cast<std::size_t>((c + 1) % count)];
-      if (s == 1) std::swap(u, v);  // the image traverses every edge the other way
-      if (u == v || (position(u) - position(v)).norm() == 0.0) continue;
-      const std::pair<int, int> key(std::min(u, v), std::max(u, v));
-      auto [it, inserted] = index.emplace(key, static_cast<int>(set.edges.size()));
-      if (inserted) set.edges.push_back(Edge{position(key.first), position(key.second)});
-      set.uses[static_cast<std::size_t>(j)].push_back(EdgeUse{it->second, u == key.first ? 1.0 : -1.0});
+  // Per panel: (corner, use), sorted by corner below so each panel adds its edges in corner
+  // order.
+  std::vector<std::vector<std::pair<int, EdgeUse>>> by_corner(
+      static_cast<std::size_t>(wetted.panel_count()));
+  for (const auto& [key, on_side] : mesh::PanelsBySide(wetted)) {
+    const Eigen::Vector3d a = position(key.first), b = position(key.second);
+    if ((a - b).norm() == 0.0) continue;
+    const int edge = static_cast<int>(set.edges.size());
+    set.edges.push_back(Edge{a, b});
+    for (const mesh::PanelSide& side : on_side) {
+      const mesh::Panel& p = wetted.panels()[static_cast<std::size_t>(side.panel)];
+      const bool forward = p.vertices[static_cast<std::size_t>(side.corner)] == key.first;
+      by_corner[static_cast<std::size_t>(side.panel)].push_back(
+          {side.corner, EdgeUse{edge, (forward == (s == 0)) ? 1.0 : -1.0}});
     }
+  }
+  set.uses.resize(by_corner.size());
+  for (std::size_t j = 0; j < by_corner.size(); ++j) {
+    std::vector<std::pair<int, EdgeUse>>& uses = by_corner[j];
+    std::sort(uses.begin(), uses.end(),
+              [](const auto& x, const auto& y) { return x.first < y.first; });
+    for (const auto& [corner, use] : uses) set.uses[j].push_back(use);
   }
   return set;
 }
@@ -105,14 +112,12 @@ absl::StatusOr<MemoryTables> BuildDoubletMemoryTables(const mesh::PanelMesh& wet
         edge_vt.assign(set.edges.size(), Eigen::Vector3d::Zero());
         for (std::size_t e = 0; velocities && e < set.edges.size(); ++e) {
           green::TransientSegmentSummary one;
-          const green::TransientSegmentIntegrals line = green::IntegrateTransientSegment(
+          const green::TransientDoubletEdge edge = green::IntegrateTransientDoubletEdge(
               set.edges[e].a, set.edges[e].b, p, offset, t, g, segment_options, &one);
           mine.evaluations += one.kernel_evaluations;
           if (one.capped) ++mine.capped;
-          const Eigen::Vector3d dir = (set.edges[e].b - set.edges[e].a).normalized();
-          const Eigen::Vector3d image_dir(dir.x(), dir.y(), -dir.z());
-          edge_v[e] = -image_dir.cross(line.gradient);
-          edge_vt[e] = -image_dir.cross(line.gradient_t);
+          edge_v[e] = edge.velocity;
+          edge_vt[e] = edge.velocity_t;
         }
         const std::size_t row = static_cast<std::size_t>(i) * n;
         float* out[4] = {nullptr, nullptr, nullptr, nullptr};

@@ -11,6 +11,7 @@
 
 #include "absl/strings/str_format.h"
 #include "core/bem/memory_table_builder.h"
+#include "core/green/transient_doublet_panel.h"
 #include "core/green/transient_panel_integral.h"
 
 namespace seaway::bem {
@@ -154,10 +155,11 @@ absl::StatusOr<MemoryTables> BuildMemoryTables(const mesh::PanelMesh& wetted,
           const green::TransientPanelResult r =
               green::IntegrateTransientPanel(source, p, offset, t, g, panel_options);
           if (out_dp != nullptr) {
-            // The doublet kernel: -(M n_j) . grad_p G^F (transient_doublet_panel.h).
-            const Eigen::Vector3d image_normal(source.normal.x(), source.normal.y(), -source.normal.z());
-            out_dp[j] = static_cast<float>(-image_normal.dot(r.integrals.gradient));
-            if (out_dpt != nullptr) out_dpt[j] = static_cast<float>(-image_normal.dot(r.integrals.gradient_t));
+            // The doublet kernel from the same integrals (transient_doublet_panel.h).
+            green::TransientDoubletIntegrals d;
+            green::DoubletPotentialFromSourceGradient(source.normal, r.integrals, &d);
+            out_dp[j] = static_cast<float>(d.potential);
+            if (out_dpt != nullptr) out_dpt[j] = static_cast<float>(d.potential_t);
           }
           ++mine.integrals;
           mine.evaluations += r.summary.kernel_evaluations;

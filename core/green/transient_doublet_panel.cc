@@ -15,12 +15,14 @@ TransientDoubletEdge IntegrateTransientDoubletEdge(const Eigen::Vector3d& a,
                                                    const Eigen::Vector3d& field_point,
                                                    const Eigen::Vector2d& offset, double t,
                                                    double g,
-                                                   const TransientSegmentOptions& options) {
+                                                   const TransientSegmentOptions& options,
+                                                   TransientSegmentSummary* summary) {
   TransientDoubletEdge edge;
+  if (summary != nullptr) *summary = TransientSegmentSummary{};
   const double length = (b - a).norm();
   if (!(length > 0.0)) return edge;
   const TransientSegmentIntegrals line =
-      IntegrateTransientSegment(a, b, field_point, offset, t, g, options);
+      IntegrateTransientSegment(a, b, field_point, offset, t, g, options, summary);
   const Eigen::Vector3d image_direction = Reflect((b - a) / length);
   edge.velocity = -image_direction.cross(line.gradient);
   edge.velocity_t = -image_direction.cross(line.gradient_t);

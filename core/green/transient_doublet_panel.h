@@ -66,7 +66,8 @@ TransientDoubletEdge IntegrateTransientDoubletEdge(const Eigen::Vector3d& a,
                                                    const Eigen::Vector3d& field_point,
                                                    const Eigen::Vector2d& offset, double t,
                                                    double g,
-                                                   const TransientSegmentOptions& options = {});
+                                                   const TransientSegmentOptions& options = {},
+                                                   TransientSegmentSummary* summary = nullptr);
 
 // The potential kinds from a source panel's integrals of the same panel and point:
 // potential = -(M n) . gradient, potential_t = -(M n) . gradient_t.

@@ -332,13 +332,8 @@ absl::StatusOr<SteadyLiftingSolution> SolveSteadyLifting(const LiftingSurface& s
   }
   out.force_coefficient = cf / s_ref;
   out.lift_coefficient_pressure = out.force_coefficient.z();
-  double circulation_span = 0.0;  // sum mu_w dy, m^3/s
-  for (int k = 0; k < n_strips; ++k) {
-    const TrailingEdgeStrip& s = surface.strips[static_cast<std::size_t>(k)];
-    circulation_span += out.wake_mu[k] * std::abs(s.edge[1].y() - s.edge[0].y());
-  }
-  if (mirror) circulation_span *= 2.0;
-  out.lift_coefficient_circulation = 2.0 * circulation_span / (U * s_ref);
+  out.lift_coefficient_circulation =
+      CirculationLiftCoefficient(surface.strips, out.wake_mu, mirror, U, s_ref);
   return out;
 }
 

@@ -1,10 +1,10 @@
 #include "core/lifting/surface_gradient.h"
 
+#include "core/mesh/panel_sides.h"
+
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
-#include <map>
-#include <utility>
 
 namespace seaway::lifting {
 namespace {
@@ -16,18 +16,7 @@ constexpr double kMinNormalCosine = 0.5;
 SurfaceGradient::SurfaceGradient(const mesh::PanelMesh& mesh, double class_sign) {
   const int n = mesh.panel_count();
   terms_.resize(static_cast<std::size_t>(n));
-  // Panels per undirected side.
-  std::map<std::pair<int, int>, std::vector<int>> sides;
-  for (int j = 0; j < n; ++j) {
-    const mesh::Panel& p = mesh.panels()[static_cast<std::size_t>(j)];
-    const int count = p.corner_count();
-    for (int c = 0; c < count; ++c) {
-      const int a = p.vertices[static_cast<std::size_t>(c)];
-      const int b = p.vertices[static_cast<std::size_t>((c + 1) % count)];
-      if (a == b) continue;
-      sides[{std::min(a, b), std::max(a, b)}].push_back(j);
-    }
-  }
+  const auto sides = mesh::PanelsBySide(mesh);
   const bool half = mesh.symmetry().about_y0;
   const auto& geometry = mesh.geometry();
   double size = 0.0;
@@ -48,9 +37,10 @@ SurfaceGradient::SurfaceGradient(const mesh::PanelMesh& mesh, double class_sign)
       const int a = p.vertices[static_cast<std::size_t>(c)];
       const int b = p.vertices[static_cast<std::size_t>((c + 1) % count)];
       if (a == b) continue;
-      const auto& on_side = sides[{std::min(a, b), std::max(a, b)}];
+      const auto& on_side = sides.at({std::min(a, b), std::max(a, b)});
       bool found = false;
-      for (int j : on_side) {
+      for (const mesh::PanelSide& side : on_side) {
+        const int j = side.panel;
         // Across a knuckle (chine, transom edge) the neighbour's value belongs to another
         // face: leave it out (normals more than 60 deg apart).
         if (j != i && geometry[static_cast<std::size_t>(j)].normal.dot(ni) >= kMinNormalCosine) {

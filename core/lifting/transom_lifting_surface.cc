@@ -3,10 +3,10 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
-#include <map>
 #include <utility>
 
 #include "absl/strings/str_format.h"
+#include "core/mesh/panel_sides.h"
 
 namespace seaway::lifting {
 namespace {
@@ -35,16 +35,7 @@ absl::StatusOr<TransomLiftingSurface> MakeTransomLiftingSurface(const mesh::Pane
   }
   mesh::PanelMesh body(wetted.vertices(), kept, wetted.symmetry(), wetted.transom_edge());
   // Panels per undirected side of the dry-transom body.
-  std::map<std::pair<int, int>, std::vector<std::pair<int, int>>> sides;  // -> (panel, corner)
-  for (int j = 0; j < body.panel_count(); ++j) {
-    const mesh::Panel& p = body.panels()[static_cast<std::size_t>(j)];
-    const int count = p.corner_count();
-    for (int c = 0; c < count; ++c) {
-      const int a = p.vertices[static_cast<std::size_t>(c)];
-      const int b = p.vertices[static_cast<std::size_t>((c + 1) % count)];
-      sides[{std::min(a, b), std::max(a, b)}].push_back({j, c});
-    }
-  }
+  auto sides = mesh::PanelsBySide(body);
   double size = 0.0;
   for (const Eigen::Vector3d& v : wetted.vertices()) size = std::max(size, v.cwiseAbs().maxCoeff());
   double longest = 0.0;
@@ -67,7 +58,7 @@ absl::StatusOr<TransomLiftingSurface> MakeTransomLiftingSurface(const mesh::Pane
       return absl::FailedPreconditionError(absl::StrFormat(
           "transom lifting surface: transom edge segment %d has no shell panel", s + 1));
     }
-    const auto [panel, corner] = it->second.front();
+    const auto [panel, corner] = it->second.front();  // mesh::PanelSide
     const mesh::Panel& p = body.panels()[static_cast<std::size_t>(panel)];
     if (p.corner_count() != 4) {
       return absl::FailedPreconditionError(absl::StrFormat(
@@ -78,8 +69,8 @@ absl::StatusOr<TransomLiftingSurface> MakeTransomLiftingSurface(const mesh::Pane
     const int oa = p.vertices[static_cast<std::size_t>((corner + 2) % 4)];
     const int ob = p.vertices[static_cast<std::size_t>((corner + 3) % 4)];
     int ahead = -1;
-    for (const auto& [q, qc] : sides[{std::min(oa, ob), std::max(oa, ob)}]) {
-      if (q != panel) ahead = q;
+    for (const mesh::PanelSide& side : sides[{std::min(oa, ob), std::max(oa, ob)}]) {
+      if (side.panel != panel) ahead = side.panel;
     }
     if (ahead < 0) {
       return absl::FailedPreconditionError(absl::StrFormat(

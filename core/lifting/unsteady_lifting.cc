@@ -397,13 +397,7 @@ double UnsteadyLiftingStepper::CirculationLiftCoefficient(double reference_area_
 double UnsteadyLiftingStepper::CirculationLiftCoefficient(const Eigen::VectorXd& wake,
                                                           double reference_area_m2) const {
   if (wake.size() != n_strips_ || !(reference_area_m2 > 0.0)) return 0.0;
-  double circulation_span = 0.0;
-  for (int k = 0; k < n_strips_; ++k) {
-    const TrailingEdgeStrip& s = strips_[static_cast<std::size_t>(k)];
-    circulation_span += wake[k] * std::abs(s.edge[1].y() - s.edge[0].y());
-  }
-  if (mirror_) circulation_span *= 2.0;
-  return 2.0 * circulation_span / (speed_ * reference_area_m2);
+  return lifting::CirculationLiftCoefficient(strips_, wake, mirror_, speed_, reference_area_m2);
 }
 
 }  // namespace seaway::lifting

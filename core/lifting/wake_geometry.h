@@ -1,10 +1,12 @@
 #pragma once
 // Small pieces the steady and the time-domain lifting solvers share: the flat wake panel swept
-// aft from a shedding-edge strip, the y-mirror, and a parallel loop over matrix rows.
+// aft from a shedding-edge strip, the y-mirror, the circulation lift and a parallel loop over
+// matrix rows.
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <array>
+#include <cmath>
 #include <atomic>
 #include <thread>
 #include <vector>
@@ -26,6 +28,20 @@ inline std::array<Eigen::Vector3d, 4> WakePanel(const TrailingEdgeStrip& strip, 
   const Eigen::Vector3d n = (c[2] - c[0]).cross(c[3] - c[1]);
   if (n.z() < 0.0) std::swap(c[1], c[3]);
   return c;
+}
+
+// Circulation (Kutta-Joukowski / Trefftz) lift coefficient 2 sum_k w_k dy_k / (U S_ref) of the
+// strips' wake strengths w (one per strip, m^2/s), dy the strip's span; mirror: a half span
+// whose image carries the same strengths (counted twice).
+inline double CirculationLiftCoefficient(const std::vector<TrailingEdgeStrip>& strips,
+                                         const Eigen::VectorXd& wake, bool mirror,
+                                         double speed_m_s, double reference_area_m2) {
+  double circulation_span = 0.0;  // sum w dy, m^3/s
+  for (std::size_t k = 0; k < strips.size(); ++k) {
+    circulation_span += wake[static_cast<int>(k)] * std::abs(strips[k].edge[1].y() - strips[k].edge[0].y());
+  }
+  if (mirror) circulation_span *= 2.0;
+  return 2.0 * circulation_span / (speed_m_s * reference_area_m2);
 }
 
 // Runs fn(i) for i in [0, n) on `threads` threads (independent rows of a matrix).

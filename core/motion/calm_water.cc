@@ -12,6 +12,7 @@
 #include "core/bem/radiation_impulse.h"
 #include "core/bem/response_transform.h"
 #include "core/mesh/clip.h"
+#include "core/mesh/transom_detection.h"
 #include "core/motion/transom_steady_flow.h"
 
 namespace seaway::motion {
@@ -21,20 +22,12 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr double kMaxTrimStepRad = 0.02;        // about 1.1 deg per iteration
 constexpr double kMaxHeaveStepFraction = 0.01;  // of the hull's length per iteration
 
-bool HasTransom(const mesh::PanelMesh& wetted) {
-  if (wetted.transom_edge().empty()) return false;
-  for (const mesh::Panel& p : wetted.panels()) {
-    if (p.tag == mesh::PanelTag::kTransom) return true;
-  }
-  return false;
-}
-
 // Heave force and pitch moment (about the body origin at (0, 0, heave)) of the steady linear
 // disturbance pressure at speed u on `wetted` (earth-aligned frame).
 absl::StatusOr<Eigen::Vector2d> SteadyForce(const mesh::PanelMesh& wetted, const mesh::Attitude& att,
                                             double u, const CalmWaterOptions& o) {
   if (u == 0.0) return Eigen::Vector2d::Zero();
-  if (o.transom_model && HasTransom(wetted)) {
+  if (o.transom_model && mesh::DescribeTransom(wetted).has_transom()) {
     TransomSteadyOptions to;
     to.time_step_s = o.time_step_s;
     to.memory_steps = o.memory_steps;
@@ -57,21 +50,11 @@ absl::StatusOr<Eigen::Vector2d> SteadyForce(const mesh::PanelMesh& wetted, const
   absl::StatusOr<bem::RadiationImpulseResponse> r = bem::ComputeRadiationImpulseResponse(*t);
   if (!r.ok()) return r.status();
   const bem::ResponseTransform record(r->steps, r->time_step_s, bem::kDefaultTaperFraction);
-  const int n = t->stored_panels();
   // Surge (mode 0) is in the symmetric class.
   const Eigen::VectorXd vx_sigma = t->rankine().velocity_x(bem::SymmetryClass::kSymmetric) * r->sigma_inf.col(0);
   const Eigen::VectorXd memory = r->panel_b[0] * record.weights();
   const Eigen::VectorXd pressure = -o.density_kg_m3 * u * (-u * vx_sigma + memory);  // Pa
-  const double halves = t->y_symmetric() ? 2.0 : 1.0;
-  Eigen::Vector2d f = Eigen::Vector2d::Zero();
-  for (int i = 0; i < n; ++i) {
-    const mesh::PanelGeometry& g = wetted.geometry()[static_cast<std::size_t>(i)];
-    const Eigen::Vector3d df = -pressure(i) * g.area * g.normal;
-    const Eigen::Vector3d arm = g.centroid - Eigen::Vector3d(0.0, 0.0, att.heave_m);
-    f(0) += halves * df.z();
-    f(1) += halves * (arm.z() * df.x() - arm.x() * df.z());
-  }
-  return f;
+  return HeaveForceAndPitchMoment(wetted, pressure, att.heave_m);
 }
 
 struct Statics {

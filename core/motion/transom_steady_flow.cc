@@ -59,15 +59,28 @@ absl::StatusOr<TransomSteadyFlow> SolveTransomSteadyFlow(const mesh::PanelMesh& 
   flow.wake_strength = x->tail(static_cast<int>(surface.strips.size()));
   flow.body_panels = n;
   flow.strips = static_cast<int>(surface.strips.size());
-  const double halves = surface.body.symmetry().about_y0 ? 2.0 : 1.0;
-  for (int i = 0; i < n; ++i) {
-    const mesh::PanelGeometry& g = surface.body.geometry()[static_cast<std::size_t>(i)];
-    const Eigen::Vector3d df = -flow.pressure_pa(i) * g.area * g.normal;
-    const Eigen::Vector3d arm = g.centroid - Eigen::Vector3d(0.0, 0.0, heave_m);
-    flow.heave_force_n += halves * df.z();
-    flow.pitch_moment_nm += halves * (arm.z() * df.x() - arm.x() * df.z());
-  }
+  const Eigen::Vector2d f = HeaveForceAndPitchMoment(surface.body, flow.pressure_pa, heave_m);
+  flow.heave_force_n = f(0);
+  flow.pitch_moment_nm = f(1);
   return flow;
+}
+
+}  // namespace seaway::motion
+
+namespace seaway::motion {
+
+Eigen::Vector2d HeaveForceAndPitchMoment(const mesh::PanelMesh& wetted,
+                                         const Eigen::VectorXd& pressure_pa, double heave_m) {
+  const double halves = wetted.symmetry().about_y0 ? 2.0 : 1.0;
+  Eigen::Vector2d f = Eigen::Vector2d::Zero();
+  for (int i = 0; i < wetted.panel_count(); ++i) {
+    const mesh::PanelGeometry& g = wetted.geometry()[static_cast<std::size_t>(i)];
+    const Eigen::Vector3d df = -pressure_pa(i) * g.area * g.normal;
+    const Eigen::Vector3d arm = g.centroid - Eigen::Vector3d(0.0, 0.0, heave_m);
+    f(0) += halves * df.z();
+    f(1) += halves * (arm.z() * df.x() - arm.x() * df.z());
+  }
+  return f;
 }
 
 }  // namespace seaway::motion

@@ -34,6 +34,12 @@ struct TransomSteadyFlow {
   int strips = 0;
 };
 
+// Heave force (N, up) and pitch moment (N m, positive bow down, about (0, 0, heave_m)) of a
+// pressure (Pa, one value per panel of `wetted`) acting as -p n dS, over the full hull (a
+// y-symmetric half counted twice). Shared with the source route's steady force (calm_water.cc).
+Eigen::Vector2d HeaveForceAndPitchMoment(const mesh::PanelMesh& wetted,
+                                         const Eigen::VectorXd& pressure_pa, double heave_m);
+
 // wetted: the wetted hull at the attitude, with its transom (tags and edge). speed_m_s > 0.
 // Errors: those of MakeTransomLiftingSurface (FailedPrecondition without a transom), of the
 // table builds and of the solver.
