@@ -48,6 +48,16 @@ SourceDoubletPanelInfluence IntegrateSourceDoubletPanel(
   return out;
 }
 
+SourceDoubletPanelInfluence IntegrateOwnSourceDoubletPanel(
+    const std::array<Eigen::Vector3d, 4>& corners, int corner_count,
+    const Eigen::Vector3d& centroid, bem::FreeSurfaceImage image) {
+  SourceDoubletPanelInfluence out = IntegrateSourceDoubletPanel(corners, corner_count, centroid, image);
+  const double direct =
+      kInvFourPi * green::IntegrateRankinePanel(corners, corner_count, centroid).dipole;
+  out.doublet.potential += -0.5 - direct;  // the image part kept
+  return out;
+}
+
 DoubletPanelInfluence IntegrateDoubletPanel(const std::array<Eigen::Vector3d, 4>& corners,
                                             int corner_count, const Eigen::Vector3d& field_point,
                                             bem::FreeSurfaceImage image) {

@@ -78,6 +78,18 @@ SourceDoubletPanelInfluence IntegrateSourceDoubletPanel(
     const std::array<Eigen::Vector3d, 4>& corners, int corner_count,
     const Eigen::Vector3d& field_point, bem::FreeSurfaceImage image);
 
+// A panel's influence at its own collocation point (its centroid) taken from BEHIND (inside a
+// body): the direct doublet potential is the limit -1/2 exactly, the rest (source potential,
+// image parts) as IntegrateSourceDoubletPanel. Why not "IntegrateSourceDoubletPanel - 1": the
+// centroid of a WARPED quad is off the panel the edge sums integrate (on a convex hull it lies
+// inside the body), so the direct solid angle there is -2 pi, not +2 pi, and subtracting 1
+// gives -3/2: measured on 396 of 396 panels of the classic Wigley mesh (warp 0.8 % of the
+// diameter) and 320 of 398 of the PHF; the Morino potential of the Wigley was 0.35-0.48 of the
+// source method's until this was used.
+SourceDoubletPanelInfluence IntegrateOwnSourceDoubletPanel(
+    const std::array<Eigen::Vector3d, 4>& corners, int corner_count,
+    const Eigen::Vector3d& centroid, bem::FreeSurfaceImage image);
+
 // Panel `panel` of `mesh` (its stored corners; no symmetry images).
 SourceDoubletPanelInfluence IntegrateSourceDoubletPanel(const mesh::PanelMesh& mesh, int panel,
                                                         const Eigen::Vector3d& field_point,

@@ -172,7 +172,10 @@ absl::StatusOr<SteadyLiftingSolution> SolveSteadyLifting(const LiftingSurface& s
     for (int j = 0; j < n_body; ++j) {
       const auto& cj = corners[static_cast<std::size_t>(j)];
       const int ncj = corner_count[static_cast<std::size_t>(j)];
-      SourceDoubletPanelInfluence f = IntegrateSourceDoubletPanel(cj, ncj, p, options.image);
+      // Own panel: the Dirichlet condition holds just inside the body, the direct part's limit
+      // from behind (-1/2; IntegrateOwnSourceDoubletPanel).
+      SourceDoubletPanelInfluence f = j == i ? IntegrateOwnSourceDoubletPanel(cj, ncj, p, options.image)
+                                             : IntegrateSourceDoubletPanel(cj, ncj, p, options.image);
       double dpot = f.doublet.potential, spot = f.source.potential;
       if (mirror) {
         // The mirror panel (normal M n) at p equals panel j at M p (rankine_image_panel.h's
@@ -181,9 +184,6 @@ absl::StatusOr<SteadyLiftingSolution> SolveSteadyLifting(const LiftingSurface& s
         dpot += g.doublet.potential;
         spot += g.source.potential;
       }
-      // Own panel: the direct part is the limit from the fluid side (+1/2); the Dirichlet
-      // condition holds just inside the body (-1/2).
-      if (j == i) dpot -= 1.0;
       a(i, j) = dpot;
       source_potential += spot * out.sigma[j];
     }

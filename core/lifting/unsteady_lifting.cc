@@ -153,7 +153,9 @@ absl::StatusOr<UnsteadyLiftingStepper> UnsteadyLiftingStepper::Create(
     for (int j = 0; j < n_body; ++j) {
       const auto& cj = corners[static_cast<std::size_t>(j)];
       const int ncj = body.panels()[static_cast<std::size_t>(j)].corner_count();
-      SourceDoubletPanelInfluence f = IntegrateSourceDoubletPanel(cj, ncj, p, options.image);
+      // Own panel: the limit from inside the body (IntegrateOwnSourceDoubletPanel).
+      SourceDoubletPanelInfluence f = j == i ? IntegrateOwnSourceDoubletPanel(cj, ncj, p, options.image)
+                                             : IntegrateSourceDoubletPanel(cj, ncj, p, options.image);
       double d = f.doublet.potential, src = f.source.potential;
       // The mirror panel at p equals panel j at M p (as steady_lifting_solver.cc).
       if (mirror) {
@@ -161,7 +163,6 @@ absl::StatusOr<UnsteadyLiftingStepper> UnsteadyLiftingStepper::Create(
         d += g.doublet.potential;
         src += g.source.potential;
       }
-      if (j == i) d -= 1.0;  // the limit from inside the body
       a(i, j) = d;
       st.source_rankine_(i, j) = src;
     }

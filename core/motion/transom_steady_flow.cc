@@ -9,6 +9,7 @@
 #include "core/lifting/surface_gradient.h"
 #include "core/lifting/transom_lifting_surface.h"
 #include "core/lifting/unsteady_lifting.h"
+#include "core/mesh/transom_detection.h"
 
 namespace seaway::motion {
 
@@ -19,8 +20,16 @@ absl::StatusOr<TransomSteadyFlow> SolveTransomSteadyFlow(const mesh::PanelMesh& 
     return absl::InvalidArgumentError(
         absl::StrFormat("transom steady flow: speed %g m/s: must be in (0, 100]", u));
   }
-  absl::StatusOr<lifting::TransomLiftingSurface> tl = lifting::MakeTransomLiftingSurface(wetted);
-  if (!tl.ok()) return tl.status();
+  absl::StatusOr<lifting::TransomLiftingSurface> tl;
+  if (mesh::DescribeTransom(wetted).has_transom()) {
+    tl = lifting::MakeTransomLiftingSurface(wetted);
+    if (!tl.ok()) return tl.status();
+  } else {  // the whole hull, no strips
+    tl = lifting::TransomLiftingSurface{};
+    tl->surface.body = wetted;
+    tl->surface.stencil.assign(static_cast<std::size_t>(wetted.panel_count()), lifting::SurfaceStencil{});
+    for (int j = 0; j < wetted.panel_count(); ++j) tl->wetted_panel.push_back(j);
+  }
   const lifting::LiftingSurface& surface = tl->surface;
   bem::MemoryTableOptions mo;
   mo.speed_m_s = u;

@@ -41,8 +41,11 @@ Eigen::Vector2d HeaveForceAndPitchMoment(const mesh::PanelMesh& wetted,
                                          const Eigen::VectorXd& pressure_pa, double heave_m);
 
 // wetted: the wetted hull at the attitude, with its transom (tags and edge). speed_m_s > 0.
-// Errors: those of MakeTransomLiftingSurface (FailedPrecondition without a transom), of the
-// table builds and of the solver.
+// A hull without a transom (no tagged face or no edge) is solved whole with no wake: the
+// source-doublet counterpart of the source route's steady disturbance (strips = 0; used to
+// check one against the other, tests/verification/morino_steady_flow_test.cc).
+// Errors: those of MakeTransomLiftingSurface (a malformed transom), of the table builds and of
+// the solver.
 absl::StatusOr<TransomSteadyFlow> SolveTransomSteadyFlow(const mesh::PanelMesh& wetted,
                                                          double heave_m, double speed_m_s,
                                                          const TransomSteadyOptions& options);

@@ -99,5 +99,37 @@ TEST(DoubletPanelTest, FarFieldIsPointDipoleAndSource) {
   EXPECT_NEAR(IntegrateSourcePanel(q, 4, p, FreeSurfaceImage::kNone).potential / source, 1.0, 1e-3);
 }
 
+// The own-panel limit from behind. On a flat panel it is the fluid-side limit minus the unit
+// jump (to round-off); on a WARPED quad the mesh centroid lies off the plane the integrals use
+// and the plain call returns the limit from whichever side the centroid fell on, while the
+// own-panel call gives the inside limit -1/2 on both sides (images unchanged).
+TEST(DoubletPanelTest, OwnPanelLimitFromBehindAlsoOnWarpedPanels) {
+  const auto q = Quad();
+  const Vector3d c = 0.25 * (q[0] + q[1] + q[2] + q[3]);
+  for (FreeSurfaceImage image : {FreeSurfaceImage::kNone, FreeSurfaceImage::kInfiniteFrequency}) {
+    const SourceDoubletPanelInfluence own = IntegrateOwnSourceDoubletPanel(q, 4, c, image);
+    const SourceDoubletPanelInfluence plain = IntegrateSourceDoubletPanel(q, 4, c, image);
+    EXPECT_NEAR(own.doublet.potential, plain.doublet.potential - 1.0, 1e-13);
+    EXPECT_EQ(own.source.potential, plain.source.potential);
+  }
+  // Warp: corners moved alternately +-h along the normal (h = 1 % of the size, as the hull
+  // meshes' 0.8-0.9 %), the field point 1e-4 off the mean plane on either side.
+  const Vector3d n = (q[2] - q[0]).cross(q[3] - q[1]).normalized();
+  std::array<Vector3d, 4> w = q;
+  for (int k = 0; k < 4; ++k) w[k] += (k % 2 == 0 ? 0.01 : -0.01) * n;
+  const Vector3d cw = 0.25 * (w[0] + w[1] + w[2] + w[3]);
+  const double image_part =
+      IntegrateSourceDoubletPanel(w, 4, cw, FreeSurfaceImage::kInfiniteFrequency).doublet.potential -
+      IntegrateSourceDoubletPanel(w, 4, cw, FreeSurfaceImage::kNone).doublet.potential;
+  for (double side : {-1e-4, 1e-4}) {
+    const Vector3d p = cw + side * n;
+    const double plain = IntegrateSourceDoubletPanel(w, 4, p, FreeSurfaceImage::kNone).doublet.potential;
+    EXPECT_NEAR(std::abs(plain), 0.5, 1e-3);  // +1/2 or -1/2 by the side
+    EXPECT_NEAR(IntegrateOwnSourceDoubletPanel(w, 4, p, FreeSurfaceImage::kNone).doublet.potential, -0.5, 1e-12);
+    EXPECT_NEAR(IntegrateOwnSourceDoubletPanel(w, 4, p, FreeSurfaceImage::kInfiniteFrequency).doublet.potential,
+                -0.5 + image_part, 1e-5);  // the smooth image part moves by ~2e-6 over the 1e-4 offset
+  }
+}
+
 }  // namespace
 }  // namespace seaway::lifting

@@ -1,0 +1,111 @@
+// The source-doublet (Morino) solver of core/lifting/unsteady_lifting.h against the source
+// method of core/bem/rankine_influence.h on surface-piercing hulls without a wake: both solve
+// the same Neumann problem (d phi/dn = U n_x, the impulsive image phi = 0 on z = 0), so the
+// potentials on the body must agree to discretisation error. Independent references: the two
+// formulations share only the panel integrals of core/green (the source route's potential is
+// P K^-1 (U n_x); Morino's mu solves the Dirichlet condition inside the body).
+//
+// The hulls' panels are WARPED quads (0.8-0.9 % of the diameter); before the own-panel limit was
+// taken from behind explicitly (lifting::IntegrateOwnSourceDoubletPanel) the Morino potential
+// of the classic Wigley was 0.35-0.48 of the source method's.
+//
+// Measured (U = 1 m/s; RMS of the difference over RMS of the source potential):
+//   classic Wigley L 1.8 m, 396 panels: 0.0084;  PHF, 398 panels: 0.0398;  hemisphere (flat
+//   panels), 200 panels: 0.0159.
+// Bounds: 0.03 for the Wigley and the hemisphere, 0.06 for the PHF (chines and a transom
+// knuckle: the two formulations' errors at sharp edges differ most; a closed box of 400 panels
+// measured 0.066, not tested). The heave force of the linear pressure rho U dphi/dx integrated
+// on the Wigley (source route: its Rankine velocity; Morino: the surface gradient of mu,
+// core/lifting/surface_gradient.h) agrees within 4 % (measured 3.6 %, -2.632 vs -2.540 N at
+// Fn 0.4); bound 8 % (the surface gradient is first order).
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include "core/bem/rankine_influence.h"
+#include "core/lifting/lifting_pressure.h"
+#include "core/lifting/surface_gradient.h"
+#include "core/lifting/unsteady_lifting.h"
+#include "core/mesh/clip.h"
+#include "core/mesh/parametric/builtin_hull.h"
+#include "core/motion/transom_steady_flow.h"
+
+namespace seaway::lifting {
+namespace {
+
+struct Potentials {
+  mesh::PanelMesh wetted;
+  Eigen::VectorXd sigma, morino, source, source_vx;
+};
+
+// Both solutions of the Rankine problem d phi/dn = U n_x on the hull clipped at rest (the whole
+// wetted hull as the Morino body, no strips).
+Potentials Solve(const std::string& spec, double u) {
+  absl::StatusOr<mesh::BuiltinHull> hull = mesh::MakeBuiltinHull(spec);
+  EXPECT_TRUE(hull.ok()) << hull.status();
+  absl::StatusOr<mesh::PanelMesh> wetted = mesh::ClipAtWaterplane(hull->surface, mesh::Attitude{});
+  EXPECT_TRUE(wetted.ok()) << wetted.status();
+  Potentials out;
+  out.wetted = *wetted;
+  const int n = wetted->panel_count();
+  out.sigma.resize(n);
+  for (int j = 0; j < n; ++j) out.sigma[j] = u * wetted->geometry()[static_cast<std::size_t>(j)].normal.x();
+  LiftingSurface surface;
+  surface.body = *wetted;
+  surface.stencil.assign(static_cast<std::size_t>(n), SurfaceStencil{});
+  UnsteadyLiftingOptions lo;
+  lo.speed_m_s = u;
+  lo.wake_rows = 1;
+  absl::StatusOr<UnsteadyLiftingStepper> stepper = UnsteadyLiftingStepper::Create(surface, lo);
+  EXPECT_TRUE(stepper.ok()) << stepper.status();
+  absl::StatusOr<Eigen::VectorXd> mu = stepper->SolveSteady(out.sigma, Eigen::VectorXd(0));
+  EXPECT_TRUE(mu.ok()) << mu.status();
+  out.morino = *mu;
+  absl::StatusOr<bem::RankineSourceSystem> rankine = bem::RankineSourceSystem::Create(*wetted, {});
+  EXPECT_TRUE(rankine.ok()) << rankine.status();
+  const Eigen::MatrixXd s = rankine->SolveSources(bem::SymmetryClass::kSymmetric, out.sigma);
+  out.source = rankine->potential(bem::SymmetryClass::kSymmetric) * s;
+  out.source_vx = rankine->velocity_x(bem::SymmetryClass::kSymmetric) * s;
+  return out;
+}
+
+double RelativeRms(const Eigen::VectorXd& a, const Eigen::VectorXd& reference) {
+  return (a - reference).norm() / reference.norm();
+}
+
+TEST(MorinoSourceAgreementTest, PotentialsAgreeOnSurfacePiercingHulls) {
+  struct Case {
+    const char* spec;
+    double bound;
+  };
+  for (const Case& c : {Case{"wigley:model=classic,length=1.8,panels=800", 0.03},
+                        Case{"hemisphere:radius=1,panels=400", 0.03}, Case{"phf:panels=800", 0.06}}) {
+    const Potentials p = Solve(c.spec, 1.0);
+    const double rms = RelativeRms(p.morino, p.source);
+    std::printf("%s (%d panels): RMS(Morino - source) / RMS(source) = %.4f\n", c.spec,
+                p.wetted.panel_count(), rms);
+    EXPECT_LT(rms, c.bound) << c.spec;
+  }
+}
+
+TEST(MorinoSourceAgreementTest, WigleyRankineHeaveForceAgrees) {
+  const double g = 9.81, rho = 1000.0, u = 0.4 * std::sqrt(g * 1.8);
+  const Potentials p = Solve("wigley:model=classic,length=1.8,panels=800", u);
+  const Eigen::VectorXd source_pressure = rho * u * p.source_vx;
+  LiftingSurface surface;
+  surface.body = p.wetted;
+  surface.stencil.assign(static_cast<std::size_t>(p.wetted.panel_count()), SurfaceStencil{});
+  const SurfaceGradient gradient(p.wetted);
+  const Eigen::VectorXd morino_pressure = SteadyDynamicPressure(surface, gradient, p.morino, p.sigma, u, rho);
+  const double fs = motion::HeaveForceAndPitchMoment(p.wetted, source_pressure, 0.0)(0);
+  const double fm = motion::HeaveForceAndPitchMoment(p.wetted, morino_pressure, 0.0)(0);
+  std::printf("Wigley Fn 0.4, Rankine heave force: source %.4f N, Morino %.4f N (%+.2f%%)\n", fs, fm,
+              100.0 * (fm / fs - 1.0));
+  EXPECT_LT(std::abs(fm / fs - 1.0), 0.08);
+}
+
+}  // namespace
+}  // namespace seaway::lifting
