@@ -65,6 +65,9 @@ std::string FormatJson(const std::vector<v1::CalmWaterResult>& results) {
     WriteAttitude(r.running(), json);
     json.Key("iterations").Integer(r.iterations())
         .Key("converged").Bool(r.converged())
+        .Key("settled_within_noise").Bool(r.settled_within_noise())
+        .Key("residual_heave_m").Number(r.residual_heave_m())
+        .Key("residual_trim_deg").Number(r.residual_trim_deg())
         .Key("cached").Bool(r.cached())
         .Key("stored").Bool(r.stored())
         .Key("seconds").Number(r.seconds())
@@ -111,6 +114,11 @@ absl::Status RunCalmWaterCommand(const CommandContext& context, const ParsedArgs
                     r.cached() ? "cached (an identical request was stored; nothing recomputed)"
                                : absl::StrFormat("computed in %.1f s, %d iterations",
                                                  r.seconds(), r.iterations()).c_str());
+        if (r.settled_within_noise()) {
+          std::printf("  settled within the steady force's noise: the remaining imbalance is worth "
+                      "%.3g m of heave and %.3g deg of trim (above the tolerances)\n",
+                      r.residual_heave_m(), r.residual_trim_deg());
+        }
         std::fflush(stdout);
       }
     }

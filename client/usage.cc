@@ -92,7 +92,7 @@ Commands:
                           Tables, hydrostatics and mass are those of the hull placed there;
                           motions are relative to it; --point coordinates are on the hull
                           and move with it
-      --calm-water-max-iterations N  with --attitude calm-water, 1..100 (default 10)
+      --calm-water-max-iterations N  with --attitude calm-water, 1..100 (default 20)
       Limits: duration (0, 86400] s, 2..1000000 steps, at most 32 points, N 1..10000.
   runs list [--hull ID] [--speed-kn V|MIN:MAX] [--heading DEG|MIN:MAX] [--hs M|MIN:MAX]
             [--tp S|MIN:MAX] [--since DATE] [--until DATE] [--limit N]
@@ -124,7 +124,7 @@ Commands:
       the centre of gravity (m, positive up), both relative to the hull at rest. Mass
       properties as registered (without --mass: the displacement at rest, G above B).
       Results are stored; an identical request is answered from the store ("cached").
-      --max-iterations N  per speed, 1..100 (default 10); not converged: FAILED_PRECONDITION
+      --max-iterations N  per speed, 1..100 (default 20); not converged: FAILED_PRECONDITION
   Streaming commands (prepare, coefficients, run, calm-water) wait for the server without a deadline
   unless --timeout is given; interrupting `run` cancels it (nothing is stored).
 IDs and HULL: the full id (hull or run) or a unique prefix of at least 8 characters.

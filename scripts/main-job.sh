@@ -11,7 +11,7 @@
 #
 # Environment: SEAWAY_DATA_DIR (default seaway-data), SEAWAY_RUN_DURATION (s, default 1800),
 # SEAWAY_FROUDE_KRYLOV (linear | nonlinear, default linear: see the README),
-# SEAWAY_CALM_WATER_ITERATIONS (per speed, default 6: each rebuilds the tables), SEAWAY_BIN_DIR
+# SEAWAY_CALM_WATER_ITERATIONS (per speed, default 20: each rebuilds the tables), SEAWAY_BIN_DIR
 # (default build/bin) with SEAWAY_SKIP_BUILD=1 to use binaries built elsewhere.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -28,7 +28,7 @@ case "$fk" in
   nonlinear) fk_flag=() ;;
   *) echo "SEAWAY_FROUDE_KRYLOV must be linear or nonlinear, not '$fk'" >&2; exit 2 ;;
 esac
-calm_iterations="${SEAWAY_CALM_WATER_ITERATIONS:-6}"
+calm_iterations="${SEAWAY_CALM_WATER_ITERATIONS:-20}"
 speeds_kn=(25 35 50)
 started=$(date +%s)
 

@@ -7,6 +7,8 @@
 
 namespace seaway::server {
 
-inline constexpr int kCalmWaterCodeVersion = 1;
+// 2: the hull's transom model switch reaches the calm-water solver (transom hulls are solved
+//    with the dry transom and its wake by default), and the Morino own-panel fix.
+inline constexpr int kCalmWaterCodeVersion = 2;
 
 }  // namespace seaway::server

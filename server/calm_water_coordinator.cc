@@ -58,6 +58,9 @@ absl::StatusOr<v1::CalmWaterResult> CalmWaterCoordinator::Resolve(
   options.density_kg_m3 = rho;
   options.threads = threads_;
   options.max_iterations = max_iterations;
+  // The hull's transom-model switch (Hull.transom.model_on: on by default for a hull with a
+  // transom, off on request or without one); part of the key through the hull id.
+  options.transom_model = hull.hull.transom().model_on();
   bool gone = false;
   absl::StatusOr<motion::CalmWaterResult> result = solver_->Solve(
       hull, hydrostatics.mass, u, options,
@@ -79,6 +82,9 @@ absl::StatusOr<v1::CalmWaterResult> CalmWaterCoordinator::Resolve(
   ToProto(result->running, r.mutable_running());
   r.set_iterations(static_cast<int>(result->iterations.size()));
   r.set_converged(true);
+  r.set_residual_heave_m(result->residual_step(0));
+  r.set_residual_trim_deg(result->residual_step(1) * 180.0 / kPi);
+  r.set_settled_within_noise(result->settled_within_noise);
   r.set_seconds(result->seconds);
   r.set_result_id(id);
   r.set_time_step_s(time_step_s);

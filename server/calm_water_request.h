@@ -13,7 +13,7 @@
 namespace seaway::server {
 
 inline constexpr int kMaxCalmWaterSpeeds = 100;
-inline constexpr int kDefaultCalmWaterIterations = 10;  // motion::CalmWaterOptions
+inline constexpr int kDefaultCalmWaterIterations = 20;  // motion::CalmWaterOptions
 inline constexpr int kMaxCalmWaterIterations = 100;
 
 struct CalmWaterSpec {

@@ -23,7 +23,7 @@ constexpr double kSnapRelative = 1e-10;
 // Range of ClipOptions::waterline_snap_fraction: above the largest the move is no longer
 // negligible; below the smallest, pieces at round-off level would be dropped (see clip.h).
 constexpr double kMinWaterlineSnapFraction = 1e-6;
-constexpr double kMaxWaterlineSnapFraction = 0.01;
+constexpr double kMaxWaterlineSnapFraction = 0.4;
 // A clipped piece with less than this fraction of its panel's area has no area: Newell's sum
 // has a round-off of ~1e-16 of the panel's area. The waterline snap (>= 1e-6 of an edge)
 // keeps every honest piece above ~5e-13 of its panel, so dropping these leaves no hole.
@@ -321,12 +321,14 @@ absl::StatusOr<PanelMesh> ClipAtWaterplane(const PanelMesh& surface, const Attit
       any_below |= s < 0;
       any_above |= s > 0;
     }
+    // Dry, touching the waterplane from above, or lying in it (every corner snapped onto z = 0:
+    // no wetted area, and its sides are waterline edges of its neighbours).
+    if (!any_below) continue;
     if (!any_above) {  // wholly wetted: copied as it is
       panels.push_back(panel);
       origin.push_back(p);
       continue;
     }
-    if (!any_below) continue;  // dry, or touching the waterplane from above
     polygon.clear();
     for (int c = 0; c < n; ++c) {
       const Id a = panel.vertices[c];

@@ -10,7 +10,7 @@
 //
 // Method: every vertex is mapped by BodyToEarth; a vertex closer to z = 0 than round-off (1e-10
 // of the mesh size) or than ClipOptions::waterline_snap_fraction of its shortest edge is moved
-// onto z = 0 (see ClipOptions). Each panel is clipped as a polygon against z <= 0
+// onto z = 0 (see ClipOptions); a panel then lying in z = 0 is dropped. Each panel is clipped as a polygon against z <= 0
 // (Sutherland-Hodgman). A panel entirely at z <= 0 is copied unchanged (same corners, same
 // order); a panel entirely at z >= 0 is dropped. A crossed panel gives a triangle, a quad or,
 // for a quad with one corner above the water, a pentagon, which is split into a quad and a
@@ -56,9 +56,13 @@ struct ClipOptions {
   // d < ~1e-4 edge; with 1e-3 the smallest such piece is ~5e-7 of the edge squared. The move
   // changes the wetted volume by at most ~fraction * edge * (area of the vertex's panels),
   // e.g. 1e-6 of the volume for a 600-panel box, far below the discretisation error.
-  // In [1e-6, 0.01]. The smallest value is the exact clip for all practical purposes (volume
+  // In [1e-6, 0.4]. The smallest value is the exact clip for all practical purposes (volume
   // changes below ~1e-9); it is not 0 because a piece cut off 1e-7 of an edge from a corner
   // has an area at the level of round-off and must be dropped, which would leave a crack.
+  // Large values (0.1-0.4) make a HYDRODYNAMIC mesh: no wetted piece thinner than that fraction
+  // of its edges, at the price of moving the waterline rows by up to it (the wetted volume is
+  // then not the exact one: use the default for hydrostatics). A panel whose corners all end
+  // on z = 0 is dropped (it lies in the waterplane).
   double waterline_snap_fraction = 1e-3;
   absl::Status Validate() const;
 };

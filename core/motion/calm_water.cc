@@ -86,17 +86,31 @@ absl::StatusOr<Statics> Hydrostatic(const mesh::PanelMesh& wetted, const mesh::A
 absl::Status Iterate(const mesh::PanelMesh& surface, const mesh::MassProperties& mass, double u,
                      const CalmWaterOptions& o, double heave_tol, mesh::Attitude* att,
                      std::vector<CalmWaterIteration>* log, const CalmWaterProgress& progress,
-                     bool* converged, Eigen::Vector2d* last_change) {
+                     bool* converged, Eigen::Vector2d* last_change, bool* settled,
+                     Eigen::Vector2d* residual) {
   *converged = false;
+  *settled = false;
+  int still = 0;  // consecutive applied steps within the tolerances at relaxation <= 1/8
   *last_change = Eigen::Vector2d::Zero();
   const double length_m = surface.LengthX();
   double relaxation = 1.0, previous_size = 0.0;
+  Eigen::Vector2d previous_scaled = Eigen::Vector2d::Zero();
   for (int it = 0; it < o.max_iterations; ++it) {
     absl::StatusOr<mesh::PanelMesh> wetted = mesh::ClipAtWaterplane(surface, *att);
     if (!wetted.ok()) return wetted.status();
     absl::StatusOr<Statics> st = Hydrostatic(*wetted, *att, mass, o);
     if (!st.ok()) return st.status();
-    absl::StatusOr<Eigen::Vector2d> dyn = SteadyForce(*wetted, *att, u, o);
+    // With the transom model the flow is solved on a hydrodynamic mesh (CalmWaterOptions::
+    // transom_waterline_snap); the hydrostatics above keep the exact clip.
+    std::optional<mesh::PanelMesh> hydrodynamic;
+    if (u != 0.0 && o.transom_model && mesh::DescribeTransom(*wetted).has_transom()) {
+      mesh::ClipOptions snapped;
+      snapped.waterline_snap_fraction = o.transom_waterline_snap;
+      absl::StatusOr<mesh::PanelMesh> h = mesh::ClipAtWaterplane(surface, *att, snapped);
+      if (!h.ok()) return h.status();
+      hydrodynamic = std::move(*h);
+    }
+    absl::StatusOr<Eigen::Vector2d> dyn = SteadyForce(hydrodynamic ? *hydrodynamic : *wetted, *att, u, o);
     if (!dyn.ok()) return dyn.status();
     CalmWaterIteration rec;
     rec.attitude = *att;
@@ -110,6 +124,7 @@ absl::Status Iterate(const mesh::PanelMesh& surface, const mesh::MassProperties&
           "calm water at U = %g m/s: singular hydrostatic stiffness at heave %g m, trim %g rad", u,
           att->heave_m, att->trim_rad));
     }
+    *residual = step;
     if (std::abs(step(0)) < heave_tol && std::abs(step(1)) < o.trim_tolerance_rad) {
       att->heave_m += step(0);
       att->trim_rad += step(1);
@@ -120,9 +135,17 @@ absl::Status Iterate(const mesh::PanelMesh& surface, const mesh::MassProperties&
     // full step can overshoot and oscillate (the PHF at speed): halve the relaxation whenever
     // the step (scaled by the tolerances) grows, and cap each step at kMaxTrimStepRad and
     // kMaxHeaveStepFraction of the hull's length.
+    // Also halve it when the step reverses and is still more than 0.3 of the last (a slowly
+    // decaying oscillation; scaled by the tolerances): the steady force then
+    // stiffens the balance beyond the hydrostatic stiffness (the PHF with the transom model at
+    // 25 kn: dF/dheave about -2.7 MN/m on top of the hydrostatic one, each full step
+    // overshooting by 0.8 of the last, +103/-92/+78/-64 kN over four iterations).
     const double size = std::abs(step(0)) / heave_tol + std::abs(step(1)) / o.trim_tolerance_rad;
-    if (it > 0 && size > previous_size) relaxation = std::max(relaxation * 0.5, 1.0 / 16.0);
+    const Eigen::Vector2d scaled(step(0) / heave_tol, step(1) / o.trim_tolerance_rad);
+    const bool reversed = it > 0 && scaled.dot(previous_scaled) < 0.0 && size > 0.3 * previous_size;
+    if (it > 0 && (size > previous_size || reversed)) relaxation = std::max(relaxation * 0.5, 1.0 / 16.0);
     previous_size = size;
+    previous_scaled = scaled;
     Eigen::Vector2d applied = relaxation * step;
     const double scale = std::max({1.0, std::abs(applied(0)) / (kMaxHeaveStepFraction * length_m),
                                    std::abs(applied(1)) / kMaxTrimStepRad});
@@ -130,6 +153,13 @@ absl::Status Iterate(const mesh::PanelMesh& surface, const mesh::MassProperties&
     *last_change = applied;
     att->heave_m += applied(0);
     att->trim_rad += applied(1);
+    const bool small = std::abs(applied(0)) < heave_tol && std::abs(applied(1)) < o.trim_tolerance_rad;
+    still = relaxation <= 0.125 && small ? still + 1 : 0;
+    if (still >= 3) {
+      *converged = true;
+      *settled = true;
+      return absl::OkStatus();
+    }
   }
   return absl::OkStatus();
 }
@@ -159,6 +189,10 @@ absl::Status CalmWaterOptions::Validate() const {
     return absl::InvalidArgumentError(absl::StrFormat("trim_tolerance_rad = %g is outside (0, 0.1]", trim_tolerance_rad));
   }
   if (threads < 0) return absl::InvalidArgumentError(absl::StrFormat("threads = %d must be >= 0", threads));
+  if (!(transom_waterline_snap >= 1e-6 && transom_waterline_snap <= 0.4)) {
+    return absl::InvalidArgumentError(absl::StrFormat(
+        "transom_waterline_snap = %g is outside [1e-6, 0.4]", transom_waterline_snap));
+  }
   return absl::OkStatus();
 }
 
@@ -178,8 +212,10 @@ absl::StatusOr<CalmWaterResult> SolveCalmWaterAttitude(const mesh::PanelMesh& su
   out.speed_m_s = speed_m_s;
   bool converged = false;
   Eigen::Vector2d last_change = Eigen::Vector2d::Zero();  // heave m, trim rad
+  bool settled = false;
+  Eigen::Vector2d residual = Eigen::Vector2d::Zero();
   absl::Status s = Iterate(surface, mass, 0.0, options, heave_tol, &out.rest, nullptr, nullptr,
-                           &converged, &last_change);
+                           &converged, &last_change, &settled, &residual);
   if (!s.ok()) return s;
   if (!converged) {
     return absl::FailedPreconditionError(absl::StrFormat(
@@ -189,7 +225,9 @@ absl::StatusOr<CalmWaterResult> SolveCalmWaterAttitude(const mesh::PanelMesh& su
   out.running = out.rest;
   if (speed_m_s > 0.0) {
     s = Iterate(surface, mass, speed_m_s, options, heave_tol, &out.running, &out.iterations,
-                progress, &converged, &last_change);
+                progress, &converged, &last_change, &settled, &residual);
+    out.settled_within_noise = settled;
+    out.residual_step = residual;
     if (!s.ok()) return s;
   }
   out.converged = converged;

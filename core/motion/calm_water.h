@@ -4,7 +4,8 @@
 // tables, compute the steady disturbance of the uniform stream and its pressure force, and move
 // the hull to where that force, the hydrostatic force and the weight balance in heave and pitch;
 // repeat with the new wetted mesh until the change is below a tolerance. The Newton step uses the
-// hydrostatic stiffness only, so it is relaxed (halved whenever the step grows) and capped
+// hydrostatic stiffness only, so it is relaxed (halved whenever the step grows, or reverses
+// while still more than 0.3 of the last) and capped
 // (1.1 deg of trim and 1% of the hull's length of heave per iteration).
 //
 // With CalmWaterOptions::transom_model and a transom, see that option. Otherwise:
@@ -40,7 +41,7 @@ struct CalmWaterOptions {
   int memory_steps = 100;           // K, [1, 100000]
   double gravity_m_s2 = 9.81;
   double density_kg_m3 = 1025.0;
-  int max_iterations = 10;          // [1, 100]
+  int max_iterations = 20;          // [1, 100]
   double heave_tolerance_m = 0.0;   // 0 = 1e-4 of the hull's length
   double trim_tolerance_rad = 1e-4;
   int threads = 0;                  // table build threads, 0 = all
@@ -49,6 +50,13 @@ struct CalmWaterOptions {
   // transom and the shed wake (lifting/unsteady_lifting.h, steady state in one solve, lag sums
   // tapered as the source route's record) instead of the source route. Off: unchanged.
   bool transom_model = false;
+  // With the transom model, the flow's mesh is clipped with this waterline snap
+  // (mesh::ClipOptions::waterline_snap_fraction; the hydrostatics keep the exact clip): the
+  // source-doublet solution is ruined by the slivers an exact clip leaves at the waterline
+  // (measured on the PHF at 50 kn: a 2 mm deep sliver carried -1.6 MPa and the heave force
+  // jumped by 900 kN between clips 1 cm apart; with 0.3 it changed smoothly, -442 to -458 kN).
+  // In [1e-6, 0.4].
+  double transom_waterline_snap = 0.3;
   absl::Status Validate() const;
 };
 
@@ -65,6 +73,15 @@ struct CalmWaterResult {
   double trim_deg = 0.0;     // running trim minus trim at rest, degrees, positive bow down
   double rise_of_cog_m = 0.0;  // z of G running minus at rest, m, positive up
   bool converged = false;
+  // Converged because the attitude stopped moving, not because the Newton step fell below the
+  // tolerances: with the relaxation at 1/8 or less, three applied steps in a row within the
+  // tolerances (the steady force's discretisation noise keeps the full step above them; the
+  // transom model on the PHF at 35 kn). residual_step then says how far the remaining
+  // imbalance would move the attitude.
+  bool settled_within_noise = false;
+  // The last full Newton step (heave m, trim rad): the remaining imbalance over the
+  // hydrostatic stiffness (below the tolerances unless settled_within_noise).
+  Eigen::Vector2d residual_step = Eigen::Vector2d::Zero();
   std::vector<CalmWaterIteration> iterations;
   double seconds = 0.0;
 };

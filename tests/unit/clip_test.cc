@@ -7,10 +7,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <vector>
 
 #include "core/mesh/hydrostatics.h"
 #include "core/mesh/mesh_quality.h"
+#include "core/mesh/parametric/builtin_hull.h"
 #include "core/mesh/parametric/primitives.h"
 #include "tests/support/decked_box.h"
 
@@ -203,6 +205,51 @@ TEST(ClipTest, LeavesNoSliversWhereTheWaterlineGrazesAVertex) {
     }
   }
   EXPECT_GT(slivers_without_snap, 0);
+}
+
+// A hydrodynamic mesh (waterline_snap_fraction 0.3): over a heave scan of the PHF in 7 mm
+// steps at a trim, no wetted panel is a sliver (shape area / longest side^2 at least 0.015,
+// measured 0.019; the PHF's own narrow bow panels are 0.07; the exact clip leaves slivers below
+// 0.015 at some heaves, so the check can fail), none lies in z = 0 (corners all snapped: dropped), the mesh passes
+// the quality check (the clip itself refuses an open edge below the waterline), and the wetted
+// volume is within 2 % of the exact clip's (rows moved by at most 0.3 of an edge).
+TEST(ClipTest, HydrodynamicSnapLeavesNoSlivers) {
+  absl::StatusOr<BuiltinHull> phf = MakeBuiltinHull("phf:panels=800");
+  ASSERT_TRUE(phf.ok()) << phf.status();
+  ClipOptions hydrodynamic;
+  hydrodynamic.waterline_snap_fraction = 0.3;
+  auto thinnest = [](const PanelMesh& m) {
+    double worst = 1.0;
+    for (int j = 0; j < m.panel_count(); ++j) {
+      const int n = m.panels()[static_cast<std::size_t>(j)].corner_count();
+      double longest2 = 0.0;
+      for (int c = 0; c < n; ++c) longest2 = std::max(longest2, (m.Corner(j, (c + 1) % n) - m.Corner(j, c)).squaredNorm());
+      worst = std::min(worst, m.geometry()[static_cast<std::size_t>(j)].area / longest2);
+    }
+    return worst;
+  };
+  int exact_slivers = 0;
+  double worst_volume = 0.0, worst_shape = 1.0, exact_worst = 1.0;
+  for (int k = 0; k < 40; ++k) {
+    const Attitude att{-0.1 + 0.007 * k, 0.0, -0.0073};
+    auto exact = ClipAtWaterplane(phf->surface, att);
+    auto snapped = ClipAtWaterplane(phf->surface, att, hydrodynamic);
+    ASSERT_TRUE(exact.ok()) << exact.status();
+    ASSERT_TRUE(snapped.ok()) << snapped.status();
+    exact_slivers += thinnest(*exact) < 0.015;
+    exact_worst = std::min(exact_worst, thinnest(*exact));
+    worst_shape = std::min(worst_shape, thinnest(*snapped));
+    EXPECT_GE(thinnest(*snapped), 0.015) << "heave " << att.heave_m;
+    for (const PanelGeometry& g : snapped->geometry()) EXPECT_LT(g.centroid.z(), 0.0);
+    EXPECT_TRUE(CheckMeshQuality(*snapped, {}).ok()) << CheckMeshQuality(*snapped, {});
+    const double v0 = HydrostaticsOf(*exact).volume_m3, v1 = HydrostaticsOf(*snapped).volume_m3;
+    worst_volume = std::max(worst_volume, std::abs(v1 / v0 - 1.0));
+  }
+  std::printf("PHF heave scan: exact clip thinnest panel %.2e, slivers at %d of 40 heaves; "
+              "hydrodynamic snap: thinnest panel %.3f, volume change worst %.4f\n", exact_worst,
+              exact_slivers, worst_shape, worst_volume);
+  EXPECT_GT(exact_slivers, 0);
+  EXPECT_LT(worst_volume, 0.02);
 }
 
 TEST(ClipTest, ValidatesOptions) {

@@ -9,6 +9,7 @@
 
 #include <cmath>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "server/hull_registry.h"
@@ -138,9 +139,35 @@ TEST_F(CalmWaterCoordinatorTest, StreamsProgressThenResultPerSpeedAndStores) {
   // Defaults and the hull's environment reach the solver; the mass is the displacement at rest.
   EXPECT_EQ(solver_.last_options.time_step_s, 0.05);
   EXPECT_EQ(solver_.last_options.memory_steps, 100);
-  EXPECT_EQ(solver_.last_options.max_iterations, 10);
+  EXPECT_EQ(solver_.last_options.max_iterations, 20);
   EXPECT_EQ(solver_.last_options.gravity_m_s2, 9.81);
   EXPECT_NEAR(solver_.last_mass_kg, hull_.hydrostatics().displacement_kg(), 1e-9);
+  EXPECT_FALSE(solver_.last_options.transom_model);  // a box has no transom
+}
+
+// The hull's transom-model switch reaches the solver: on by default for a hull with a transom,
+// off when registered with TRANSOM_MODEL_OFF (a different hull id, so a different key).
+TEST_F(CalmWaterCoordinatorTest, TransomModelSwitchOfTheHullReachesTheSolver) {
+  HullRegistry registry(hulls_.get(), HullLimits{});
+  std::vector<std::string> ids;
+  for (v1::TransomModel model : {v1::TRANSOM_MODEL_DEFAULT, v1::TRANSOM_MODEL_OFF}) {
+    v1::RegisterHullRequest r;
+    r.set_name("phf");
+    r.set_builtin_spec("phf:panels=200");
+    r.set_transom_model(model);
+    auto registered = registry.Register(r);
+    ASSERT_TRUE(registered.ok()) << registered.status();
+    ASSERT_GT(registered->hull().transom().edge_segments(), 0);
+    v1::CalmWaterRequest q;
+    q.set_hull_id(registered->hull().id());
+    q.add_speeds_m_s(12.0);
+    FakeStream stream;
+    ASSERT_TRUE(coordinator_->Run(q, stream).ok());
+    EXPECT_EQ(solver_.last_options.transom_model, model != v1::TRANSOM_MODEL_OFF);
+    ASSERT_EQ(stream.Results().size(), 1u);
+    ids.push_back(stream.Results()[0].result_id());
+  }
+  EXPECT_NE(ids[0], ids[1]);
 }
 
 TEST_F(CalmWaterCoordinatorTest, IdenticalRequestIsServedFromTheStore) {
