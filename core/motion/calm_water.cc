@@ -1,5 +1,6 @@
 #include "core/motion/calm_water.h"
 
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <optional>
@@ -91,6 +92,7 @@ absl::Status Iterate(const mesh::PanelMesh& surface, const mesh::MassProperties&
   *converged = false;
   *settled = false;
   int still = 0;  // consecutive applied steps within the tolerances at relaxation <= 1/8
+  std::array<Eigen::Vector2d, 3> recent{};  // the last three full steps over the tolerances
   *last_change = Eigen::Vector2d::Zero();
   const double length_m = surface.LengthX();
   double relaxation = 1.0, previous_size = 0.0;
@@ -155,7 +157,19 @@ absl::Status Iterate(const mesh::PanelMesh& surface, const mesh::MassProperties&
     att->trim_rad += applied(1);
     const bool small = std::abs(applied(0)) < heave_tol && std::abs(applied(1)) < o.trim_tolerance_rad;
     still = relaxation <= 0.125 && small ? still + 1 : 0;
-    if (still >= 3) {
+    recent[static_cast<std::size_t>(it % 3)] = scaled;
+    // Noise, not a drift: per component, the last three full steps are within the tolerance or
+    // do not all point the same way (a slow drift keeps its sign and is not settled).
+    auto noise_only = [&](int c) {
+      bool within = true, positive = true, negative = true;
+      for (const Eigen::Vector2d& r : recent) {
+        within = within && std::abs(r(c)) < 1.0;
+        positive = positive && r(c) > 0.0;
+        negative = negative && r(c) < 0.0;
+      }
+      return within || !(positive || negative);
+    };
+    if (still >= 3 && noise_only(0) && noise_only(1)) {
       *converged = true;
       *settled = true;
       return absl::OkStatus();

@@ -75,9 +75,10 @@ struct CalmWaterResult {
   bool converged = false;
   // Converged because the attitude stopped moving, not because the Newton step fell below the
   // tolerances: with the relaxation at 1/8 or less, three applied steps in a row within the
-  // tolerances (the steady force's discretisation noise keeps the full step above them; the
-  // transom model on the PHF at 35 kn). residual_step then says how far the remaining
-  // imbalance would move the attitude.
+  // tolerances, and per component the last three full steps either within the tolerance or
+  // not all of one sign (noise, not a slow drift; the steady force's discretisation noise keeps
+  // the full step above the tolerances, e.g. the transom model on the PHF at 35 kn).
+  // residual_step then says how far the remaining imbalance would move the attitude.
   bool settled_within_noise = false;
   // The last full Newton step (heave m, trim rad): the remaining imbalance over the
   // hydrostatic stiffness (below the tolerances unless settled_within_noise).
