@@ -9,6 +9,8 @@ namespace seaway::server {
 
 // 2: the hull's transom model switch reaches the calm-water solver (transom hulls are solved
 //    with the dry transom and its wake by default), and the Morino own-panel fix.
-inline constexpr int kCalmWaterCodeVersion = 2;
+// 3: the settled-within-noise stop refuses a slow drift (80a1702 stored the PHF at 50 kn as
+//    settled with a remaining trim step 8.5 times the tolerance).
+inline constexpr int kCalmWaterCodeVersion = 3;
 
 }  // namespace seaway::server
