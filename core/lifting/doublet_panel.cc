@@ -24,11 +24,13 @@ double ImageCoefficient(bem::FreeSurfaceImage image) {
   return 0.0;
 }
 
-SourceDoubletPanelInfluence IntegrateSourceDoubletPanel(
-    const std::array<Eigen::Vector3d, 4>& corners, int corner_count,
-    const Eigen::Vector3d& field_point, bem::FreeSurfaceImage image) {
-  const green::RankinePanelIntegrals direct =
-      green::IntegrateRankinePanel(corners, corner_count, field_point);
+namespace {
+
+// The direct integrals plus c times the image's, scaled to unit-strength potentials.
+SourceDoubletPanelInfluence WithImage(const green::RankinePanelIntegrals& direct,
+                                      const std::array<Eigen::Vector3d, 4>& corners,
+                                      int corner_count, const Eigen::Vector3d& field_point,
+                                      bem::FreeSurfaceImage image) {
   double s = direct.source, d = direct.dipole;
   Eigen::Vector3d ds = direct.source_gradient, dd = direct.dipole_gradient;
   const double c = ImageCoefficient(image);
@@ -48,14 +50,21 @@ SourceDoubletPanelInfluence IntegrateSourceDoubletPanel(
   return out;
 }
 
+}  // namespace
+
+SourceDoubletPanelInfluence IntegrateSourceDoubletPanel(
+    const std::array<Eigen::Vector3d, 4>& corners, int corner_count,
+    const Eigen::Vector3d& field_point, bem::FreeSurfaceImage image) {
+  return WithImage(green::IntegrateRankinePanel(corners, corner_count, field_point), corners,
+                   corner_count, field_point, image);
+}
+
 SourceDoubletPanelInfluence IntegrateOwnSourceDoubletPanel(
     const std::array<Eigen::Vector3d, 4>& corners, int corner_count,
     const Eigen::Vector3d& centroid, bem::FreeSurfaceImage image) {
-  SourceDoubletPanelInfluence out = IntegrateSourceDoubletPanel(corners, corner_count, centroid, image);
-  const double direct =
-      kInvFourPi * green::IntegrateRankinePanel(corners, corner_count, centroid).dipole;
-  out.doublet.potential += -0.5 - direct;  // the image part kept
-  return out;
+  green::RankinePanelIntegrals direct = green::IntegrateRankinePanel(corners, corner_count, centroid);
+  direct.dipole = -2.0 * M_PI;  // the limit from behind: potential -1/2
+  return WithImage(direct, corners, corner_count, centroid, image);
 }
 
 DoubletPanelInfluence IntegrateDoubletPanel(const std::array<Eigen::Vector3d, 4>& corners,

@@ -59,4 +59,12 @@ struct LiftingSurface {
   double reference_area_m2 = 0.0;  // full-span planform area for coefficients
 };
 
+// A body that sheds no wake (no strips, no stencils): the non-lifting Morino problem.
+inline LiftingSurface WithoutStrips(const mesh::PanelMesh& body) {
+  LiftingSurface s;
+  s.body = body;
+  s.stencil.assign(static_cast<std::size_t>(body.panel_count()), SurfaceStencil{});
+  return s;
+}
+
 }  // namespace seaway::lifting

@@ -26,8 +26,7 @@ absl::StatusOr<TransomSteadyFlow> SolveTransomSteadyFlow(const mesh::PanelMesh& 
     if (!tl.ok()) return tl.status();
   } else {  // the whole hull, no strips
     tl = lifting::TransomLiftingSurface{};
-    tl->surface.body = wetted;
-    tl->surface.stencil.assign(static_cast<std::size_t>(wetted.panel_count()), lifting::SurfaceStencil{});
+    tl->surface = lifting::WithoutStrips(wetted);
     for (int j = 0; j < wetted.panel_count(); ++j) tl->wetted_panel.push_back(j);
   }
   const lifting::LiftingSurface& surface = tl->surface;

@@ -53,9 +53,7 @@ Potentials Solve(const std::string& spec, double u) {
   const int n = wetted->panel_count();
   out.sigma.resize(n);
   for (int j = 0; j < n; ++j) out.sigma[j] = u * wetted->geometry()[static_cast<std::size_t>(j)].normal.x();
-  LiftingSurface surface;
-  surface.body = *wetted;
-  surface.stencil.assign(static_cast<std::size_t>(n), SurfaceStencil{});
+  const LiftingSurface surface = WithoutStrips(*wetted);
   UnsteadyLiftingOptions lo;
   lo.speed_m_s = u;
   lo.wake_rows = 1;
@@ -95,9 +93,7 @@ TEST(MorinoSourceAgreementTest, WigleyRankineHeaveForceAgrees) {
   const double g = 9.81, rho = 1000.0, u = 0.4 * std::sqrt(g * 1.8);
   const Potentials p = Solve("wigley:model=classic,length=1.8,panels=800", u);
   const Eigen::VectorXd source_pressure = rho * u * p.source_vx;
-  LiftingSurface surface;
-  surface.body = p.wetted;
-  surface.stencil.assign(static_cast<std::size_t>(p.wetted.panel_count()), SurfaceStencil{});
+  const LiftingSurface surface = WithoutStrips(p.wetted);
   const SurfaceGradient gradient(p.wetted);
   const Eigen::VectorXd morino_pressure = SteadyDynamicPressure(surface, gradient, p.morino, p.sigma, u, rho);
   const double fs = motion::HeaveForceAndPitchMoment(p.wetted, source_pressure, 0.0)(0);
