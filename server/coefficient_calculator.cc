@@ -1,9 +1,13 @@
 #include "server/coefficient_calculator.h"
 
+#include <optional>
 #include <utility>
 
 #include "absl/strings/str_cat.h"
 #include "core/bem/hydrodynamic_coefficients.h"
+#include "core/bem/radiation_impulse.h"
+#include "core/motion/seakeeping_model.h"
+#include "core/motion/transom_radiation.h"
 #include "server/coefficient_request.h"
 #include "server/hydrodynamics_conversions.h"
 #include "server/stored_hull.h"
@@ -45,6 +49,28 @@ absl::StatusOr<v1::Coefficients> CoefficientCalculator::Compute(
     snapshot.phase = "coefficients";
     snapshot.fraction = 1.0;
     progress(snapshot);
+  }
+  // The hull's transom model (Hull.transom.model_on): the radiation with the transom flow
+  // (core/motion/transom_radiation.h), as the runs use it.
+  std::optional<bem::RadiationImpulseResponse> transom;
+  if (hull->hull.transom().model_on()) {
+    absl::StatusOr<bem::RadiationImpulseResponse> source =
+        bem::ComputeRadiationImpulseResponse(*prepared->tables);
+    if (!source.ok()) return source.status();
+    mesh::Attitude attitude;
+    attitude.heave_m = prepared->key.heave_m;
+    attitude.trim_rad = prepared->key.trim_rad;
+    absl::StatusOr<std::optional<bem::RadiationImpulseResponse>> t = motion::TransomRadiationIfAny(
+        *prepared->tables, SurfaceAtAttitude(*hull, attitude), *source,
+        motion::SeakeepingModelOptions{}.transom_waterline_snap);
+    if (!t.ok()) return t.status();
+    if (t->has_value()) {
+      transom = std::move(**t);
+      options.radiation = &*transom;
+      out.add_warnings(
+          "transom model on: the radiation of surge, heave and pitch carries the transom flow "
+          "(source-doublet march with the wake); the excitation and the other modes do not");
+    }
   }
   absl::StatusOr<bem::HydrodynamicCoefficients> coefficients =
       bem::ComputeHydrodynamicCoefficients(*prepared->tables, options);

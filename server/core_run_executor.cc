@@ -55,9 +55,12 @@ absl::StatusOr<std::shared_ptr<const motion::SeakeepingModel>> CoreRunExecutor::
   absl::StatusOr<mesh::Hydrostatics> hydrostatics =
       HydrostaticsAtAttitude(hull, prepared.tables->wetted(), attitude);
   if (!hydrostatics.ok()) return hydrostatics.status();
+  // The hull's transom model switch (Hull.transom.model_on) reaches the radiation.
+  motion::SeakeepingModelOptions model_options;
+  model_options.transom_model = hull.hull.transom().model_on();
   absl::StatusOr<std::shared_ptr<const motion::SeakeepingModel>> model =
       motion::SeakeepingModel::Create(*prepared.tables, SurfaceAtAttitude(hull, attitude),
-                                      *hydrostatics);
+                                      *hydrostatics, model_options);
   if (!model.ok()) return model.status();
   models_[key] = CachedModel{prepared.tables, *model};
   return *model;

@@ -12,6 +12,8 @@ namespace seaway::server {
 // 4: the cross flow's wave velocity from fixed-point phasors (round-off) and the actual-hull
 //    pressure's wave tables reused across Runge-Kutta stages (within the tabulation bound of
 //    wave_point_sampler.h): records of version 3 differ at those levels.
-inline constexpr int kRunCodeVersion = 4;
+// 5: with the hull's transom model on (and a transom), the radiation of surge, heave and pitch
+//    carries the transom flow (core/motion/transom_radiation.h).
+inline constexpr int kRunCodeVersion = 5;
 
 }  // namespace seaway::server

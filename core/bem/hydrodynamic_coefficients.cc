@@ -66,7 +66,9 @@ absl::StatusOr<HydrodynamicCoefficients> ComputeHydrodynamicCoefficients(
   out.time_step_s = tables.memory().layout.time_step_s;
   out.lags = tables.memory().layout.lags;
 
-  absl::StatusOr<RadiationImpulseResponse> impulse = ComputeRadiationImpulseResponse(tables);
+  absl::StatusOr<RadiationImpulseResponse> impulse =
+      options.radiation != nullptr ? absl::StatusOr<RadiationImpulseResponse>(*options.radiation)
+                                   : ComputeRadiationImpulseResponse(tables);
   if (!impulse.ok()) return impulse.status();
   const double tail = impulse->WorstTailRatio();
   if (tail > kTailWarning) {

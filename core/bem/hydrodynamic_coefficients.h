@@ -31,6 +31,7 @@
 namespace seaway::bem {
 
 using Matrix6d = Eigen::Matrix<double, 6, 6>;
+struct RadiationImpulseResponse;  // radiation_impulse.h
 
 // The raised-cosine taper fraction of the response records (CoefficientOptions).
 inline constexpr double kDefaultTaperFraction = 0.5;
@@ -55,6 +56,10 @@ struct CoefficientOptions {
   // force rows; the Timman-Newman-consistent form), true = the direct panel integral
   // (radiation_impulse.h ForceForm).
   bool direct_force_form = false;
+  // A radiation response to use instead of the tables' source route (not owned; e.g. the
+  // transom route of core/motion/transom_radiation.h, with the tables' U, dt and K). The
+  // excitation keeps the tables' source route.
+  const RadiationImpulseResponse* radiation = nullptr;
   absl::Status Validate() const;
 };
 

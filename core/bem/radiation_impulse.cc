@@ -198,13 +198,25 @@ RadiationCoefficients RadiationCoefficientsFromImpulse(const RadiationImpulseRes
         z(k, j) = std::complex<double>(-w * w * a, w * b);
       }
     }
-    const Matrix6cd full = form == ForceForm::kOgilvieTuck ? ApplySpeedTerms(z, u, w)
-                                                           : ApplyBodyConditionSpeedTerms(z, u, w);
+    Matrix6cd full = form == ForceForm::kOgilvieTuck ? ApplySpeedTerms(z, u, w)
+                                                     : ApplyBodyConditionSpeedTerms(z, u, w);
+    if (form == ForceForm::kOgilvieTuck && response.line_kernel.size() > 0) {
+      // The transom line term: Z = i w (B_line + int K_line e^{-i w t}), columns only.
+      Matrix6cd zl;
+      for (int k = 0; k < 6; ++k) {
+        for (int j = 0; j < 6; ++j) {
+          const std::complex<double> kh = transform.Apply(response.line_kernel.col(6 * k + j), w);
+          zl(k, j) = std::complex<double>(0.0, w) * (response.line_damping_inf(k, j) + kh);
+        }
+      }
+      full += ApplyBodyConditionSpeedTerms(zl, u, w);
+    }
     out.added_mass.push_back(-full.real() / (w * w));
     out.damping.push_back(full.imag() / w);
   }
   out.damping_inf = form == ForceForm::kOgilvieTuck ? response.damping_inf
                                                     : response.direct_damping_inf;
+  if (form == ForceForm::kOgilvieTuck) out.damping_inf += response.line_damping_inf;
   if (form == ForceForm::kDirect) {
     out.damping_inf.col(4) += u * response.added_mass_inf.col(2);
     out.damping_inf.col(5) -= u * response.added_mass_inf.col(1);

@@ -83,7 +83,13 @@ struct RadiationImpulseResponse {
   Matrix6d direct_damping_inf = Matrix6d::Zero();
   Eigen::MatrixXd direct_g1;
   Eigen::MatrixXd direct_g2;
-  // K_kj(t_n) = f_kj' by central differences (one-sided at the ends); output and health only.
+  // The transom-edge line term of Tuck's theorem (core/motion/transom_radiation.h; zero and
+  // empty for the source route): F_k -= B_line,kj v_j + int K_line,kj(t - tau) v_j(tau) dtau
+  // with the effective velocities v, added to the Ogilvie-Tuck force without the m-term rows.
+  Matrix6d line_damping_inf = Matrix6d::Zero();  // kg/s.., of the velocity problems
+  Eigen::MatrixXd line_kernel;                   // (steps + 1) x 36 or empty, kg/s^2..
+  // K_kj(t_n) = f_kj' by central differences (one-sided at the ends), plus line_kernel;
+  // output and health only.
   Eigen::MatrixXd kernel;
   // Panel-level responses for the response route, per stored panel i and mode j:
   // sigma_inf(i, j) (m/s per unit velocity impulse... per m), and for n = 0..steps the potential

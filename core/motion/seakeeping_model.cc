@@ -6,6 +6,7 @@
 
 #include "absl/strings/str_format.h"
 #include "core/bem/rigid_body.h"
+#include "core/motion/transom_radiation.h"
 
 namespace seaway::motion {
 namespace {
@@ -29,6 +30,10 @@ absl::StatusOr<std::shared_ptr<const SeakeepingModel>> SeakeepingModel::Create(
     return absl::InvalidArgumentError(absl::StrFormat(
         "taper_fraction = %g is outside [0, 0.9]", options.taper_fraction));
   }
+  if (!(options.transom_waterline_snap >= 1e-3 && options.transom_waterline_snap <= 0.4)) {
+    return absl::InvalidArgumentError(absl::StrFormat(
+        "transom_waterline_snap = %g is outside [0.001, 0.4]", options.transom_waterline_snap));
+  }
   if (options.cross_flow_strips < 1 || options.cross_flow_strips > 1000) {
     return absl::InvalidArgumentError(absl::StrFormat(
         "cross_flow_strips = %d is outside [1, 1000]", options.cross_flow_strips));
@@ -48,6 +53,12 @@ absl::StatusOr<std::shared_ptr<const SeakeepingModel>> SeakeepingModel::Create(
   ro.steps = options.radiation_record_steps;
   absl::StatusOr<bem::RadiationImpulseResponse> r = bem::ComputeRadiationImpulseResponse(tables, ro);
   if (!r.ok()) return r.status();
+  if (options.transom_model) {
+    absl::StatusOr<std::optional<bem::RadiationImpulseResponse>> lifting = TransomRadiationIfAny(
+        tables, hull_surface, *r, options.transom_waterline_snap, options.radiation_record_steps);
+    if (!lifting.ok()) return lifting.status();
+    if (lifting->has_value()) r = std::move(**lifting);
+  }
 
   std::shared_ptr<SeakeepingModel> m(new SeakeepingModel());
   m->tables_ = &tables;
@@ -59,6 +70,10 @@ absl::StatusOr<std::shared_ptr<const SeakeepingModel>> SeakeepingModel::Create(
   const int steps = m->radiation_.steps;
   m->tapered_f_ = m->radiation_.f;
   for (int n = 0; n <= steps; ++n) m->tapered_f_.row(n) *= Taper(n, steps, options.taper_fraction);
+  m->tapered_line_ = m->radiation_.line_kernel;
+  for (int n = 0; n < m->tapered_line_.rows(); ++n) {
+    m->tapered_line_.row(n) *= Taper(n, steps, options.taper_fraction);
+  }
   absl::StatusOr<CrossFlowStrips> strips =
       MakeCrossFlowStrips(tables.wetted(), options.cross_flow_strips);
   if (!strips.ok()) return strips.status();

@@ -34,6 +34,12 @@ struct SeakeepingModelOptions {
   // untapered record makes the response route the direct route's discrete convolution.
   int radiation_record_steps = 0;
   int cross_flow_strips = 20;  // strips of the viscous cross-flow damping over the length, [1, 1000]
+  // The transom model (issue 6): when the wetted hull carries a transom and U > 0, the
+  // radiation of the symmetric modes comes from the source-doublet march with the transom wake
+  // (transom_radiation.h) on a hydrodynamic clip of hull_surface (waterline snap
+  // transom_waterline_snap, as calm_water.h), the antisymmetric ones from the tables.
+  bool transom_model = false;
+  double transom_waterline_snap = 0.3;
 };
 
 class SeakeepingModel {
@@ -57,6 +63,10 @@ class SeakeepingModel {
   const bem::RadiationImpulseResponse& radiation() const { return radiation_; }
   // f_kj(t_n) times the taper, (steps + 1) x 36 (column 6 k + j), as used by the runs.
   const Eigen::MatrixXd& tapered_response() const { return tapered_f_; }
+  // The transom line kernel times the taper, (steps + 1) x 36; empty without the transom flow.
+  const Eigen::MatrixXd& tapered_line_kernel() const { return tapered_line_; }
+  // Whether the radiation carries the transom flow (transom_radiation.h).
+  bool transom_flow() const { return radiation_.line_kernel.size() > 0; }
   const bem::Matrix6d& mass_matrix() const { return mass_; }        // about the mesh origin
   const bem::Matrix6d& restoring() const { return hydrostatics_.restoring; }
   // Strips of the viscous cross-flow damping with their section shape and C_D (cross_flow_drag.h).
@@ -71,6 +81,7 @@ class SeakeepingModel {
   mesh::Hydrostatics hydrostatics_;
   bem::RadiationImpulseResponse radiation_;
   Eigen::MatrixXd tapered_f_;
+  Eigen::MatrixXd tapered_line_;
   bem::Matrix6d mass_ = bem::Matrix6d::Zero();
   CrossFlowStrips strips_;
   SeakeepingModelOptions options_;

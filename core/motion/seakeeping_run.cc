@@ -47,6 +47,9 @@ struct Dynamics {
   const RunSettings* settings = nullptr;
   double u = 0.0, rho = 0.0, g = 0.0;
   bem::Matrix6d a_inf;
+  // The transom line term (transom_radiation.h): B_line plus the trapezoid's lag-0 share of the
+  // line kernel, (dt/2) K_line(0) (the memory sums start at lag 1); zero without the transom flow.
+  bem::Matrix6d line_damping = bem::Matrix6d::Zero();
   std::array<bool, 6> free{};
   std::vector<int> free_index;
   Eigen::PartialPivLU<Eigen::MatrixXd> lhs;  // (M + A_inf)_ff
@@ -66,12 +69,13 @@ struct Dynamics {
   }
 
   // Total external force (everything but -A_inf x'' on the left) at state (x, x') and time t,
-  // with the memory sums ca, cv and the linear wave excitation f_exc at that time.
+  // with the memory sums ca, cv, the transom line memory cl and the linear wave excitation
+  // f_exc at that time.
   Vector6d Force(const Vector6d& x, const Vector6d& xd, double t, const Vector6d& ca,
-                 const Vector6d& cv, const Vector6d& f_exc) const {
+                 const Vector6d& cv, const Vector6d& cl, const Vector6d& f_exc) const {
     const double ramp = WaveRamp(t, settings->ramp_s);
     const Vector6d v = xd + u * SpeedTerm(x);
-    Vector6d f = -a_inf * (u * SpeedTerm(xd)) - ca;
+    Vector6d f = -a_inf * (u * SpeedTerm(xd)) - ca - line_damping * v - cl;
     const Vector6d h = -a_inf * v - cv;
     f(4) -= u * h(2);
     f(5) += u * h(1);
@@ -120,8 +124,8 @@ struct Dynamics {
 
   // x'' over the free modes (others 0).
   Vector6d Acceleration(const Vector6d& x, const Vector6d& xd, double t, const Vector6d& ca,
-                        const Vector6d& cv, const Vector6d& f_exc) const {
-    const Vector6d f = Force(x, xd, t, ca, cv, f_exc);
+                        const Vector6d& cv, const Vector6d& cl, const Vector6d& f_exc) const {
+    const Vector6d f = Force(x, xd, t, ca, cv, cl, f_exc);
     Eigen::VectorXd rhs(static_cast<Eigen::Index>(free_index.size()));
     for (std::size_t i = 0; i < free_index.size(); ++i) rhs(static_cast<Eigen::Index>(i)) = f(free_index[i]);
     const Eigen::VectorXd a = lhs.solve(rhs);
@@ -267,6 +271,19 @@ absl::StatusOr<RunResult> RunSeakeeping(const SeakeepingModel& model,
   d.rho = model.density_kg_m3();
   d.g = model.gravity_m_s2();
   d.a_inf = model.radiation().added_mass_inf;
+  if (model.transom_flow()) {
+    if (settings.route == DisturbanceRoute::kDirect) {
+      return absl::InvalidArgumentError(
+          "route: the direct disturbance route does not carry the transom flow of this model "
+          "(transom model on); use the response route or switch the hull's transom model off");
+    }
+    d.line_damping = model.radiation().line_damping_inf;
+    for (int k = 0; k < 6; ++k) {
+      for (int j = 0; j < 6; ++j) {
+        d.line_damping(k, j) += 0.5 * model.time_step_s() * model.tapered_line_kernel()(0, 6 * k + j);
+      }
+    }
+  }
   d.free = settings.free_modes;
   d.mass = model.hydrostatics().mass.mass_kg;
   d.length_limit = 0.5 * model.hull_surface().LengthX();
@@ -326,6 +343,10 @@ absl::StatusOr<RunResult> RunSeakeeping(const SeakeepingModel& model,
   out.values.resize(steps + 1, nc);
 
   RadiationMemory memory(direct ? Eigen::MatrixXd::Zero(1, 36) : model.tapered_response(), dt);
+  // The transom line kernel, convolved with v (its C_v sum; its C_a sum is not used).
+  const bool line = model.transom_flow();
+  RadiationMemory line_memory(line ? model.tapered_line_kernel() : Eigen::MatrixXd::Zero(1, 36), dt);
+  Vector6d cl = Vector6d::Zero(), cl_prev = Vector6d::Zero(), unused;
   Vector6d x = Eigen::Map<const Vector6d>(settings.initial_displacement.data()), xd = Vector6d::Zero();
   Vector6d ca, cv, ca_prev = Vector6d::Zero(), cv_prev = Vector6d::Zero();
   // The linear wave excitation at t_n: the series', plus the direct route's diffraction.
@@ -339,12 +360,13 @@ absl::StatusOr<RunResult> RunSeakeeping(const SeakeepingModel& model,
   } else {
     memory.Convolve(&ca, &cv);  // t_0: nothing yet
   }
+  if (line) line_memory.Convolve(&unused, &cl);
   Vector6d f_exc = excitation_now(0.0);
   const Eigen::Vector3d& g = d.cog;
   int batch_start = 0;
   for (int n = 0; n <= steps; ++n) {
     const double t = n * dt;
-    const Vector6d xdd = d.Acceleration(x, xd, t, ca, cv, f_exc);
+    const Vector6d xdd = d.Acceleration(x, xd, t, ca, cv, cl, f_exc);
     if (!x.allFinite() || !xd.allFinite() || !xdd.allFinite()) {
       for (int j = 0; j < 6; ++j) {
         if (!std::isfinite(x(j)) || !std::isfinite(xd(j)) || !std::isfinite(xdd(j))) {
@@ -402,7 +424,11 @@ absl::StatusOr<RunResult> RunSeakeeping(const SeakeepingModel& model,
 
     // Memory samples of step n, then the sums (and the direct route's diffraction) at t_{n+1}.
     const Vector6d v_sample = xd + d.u * SpeedTerm(x), v_rate_sample = xdd + d.u * SpeedTerm(xd);
-    Vector6d ca1, cv1, f_exc_mid, f_exc1;
+    Vector6d ca1, cv1, cl1 = Vector6d::Zero(), f_exc_mid, f_exc1;
+    if (line) {
+      line_memory.Push(v_sample, v_rate_sample);
+      line_memory.Convolve(&unused, &cl1);
+    }
     if (direct) {
       direct->Commit(v_sample, v_rate_sample);
       direct->Advance();
@@ -422,20 +448,23 @@ absl::StatusOr<RunResult> RunSeakeeping(const SeakeepingModel& model,
       return n == 0 ? Vector6d(0.5 * (now + next)) : Vector6d((-prev + 6.0 * now + 3.0 * next) / 8.0);
     };
     const Vector6d ca_mid = mid(ca_prev, ca, ca1), cv_mid = mid(cv_prev, cv, cv1);
+    const Vector6d cl_mid = mid(cl_prev, cl, cl1);
     // RK4 on (x, x').
     const Vector6d k1x = xd, k1v = xdd;
     const Vector6d x2 = x + 0.5 * dt * k1x, v2 = xd + 0.5 * dt * k1v;
-    const Vector6d k2x = v2, k2v = d.Acceleration(x2, v2, t + 0.5 * dt, ca_mid, cv_mid, f_exc_mid);
+    const Vector6d k2x = v2, k2v = d.Acceleration(x2, v2, t + 0.5 * dt, ca_mid, cv_mid, cl_mid, f_exc_mid);
     const Vector6d x3 = x + 0.5 * dt * k2x, v3 = xd + 0.5 * dt * k2v;
-    const Vector6d k3x = v3, k3v = d.Acceleration(x3, v3, t + 0.5 * dt, ca_mid, cv_mid, f_exc_mid);
+    const Vector6d k3x = v3, k3v = d.Acceleration(x3, v3, t + 0.5 * dt, ca_mid, cv_mid, cl_mid, f_exc_mid);
     const Vector6d x4 = x + dt * k3x, v4 = xd + dt * k3v;
-    const Vector6d k4x = v4, k4v = d.Acceleration(x4, v4, t1, ca1, cv1, f_exc1);
+    const Vector6d k4x = v4, k4v = d.Acceleration(x4, v4, t1, ca1, cv1, cl1, f_exc1);
     x += dt / 6.0 * (k1x + 2.0 * k2x + 2.0 * k3x + k4x);
     xd += dt / 6.0 * (k1v + 2.0 * k2v + 2.0 * k3v + k4v);
     ca_prev = ca;
     cv_prev = cv;
+    cl_prev = cl;
     ca = ca1;
     cv = cv1;
+    cl = cl1;
     f_exc = f_exc1;
   }
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -25,6 +25,8 @@
 // Equations (free modes f; the others held at 0): (M + A_inf)_ff x''_f = F_f with
 //   F = -A_inf U e(x') - C_a + [m-term rows: F_5 -= U H_3, F_6 += U H_2, H = -A_inf v - C_v]
 //       + F_exc(t) + F_hs + F_cf + F_user,   e(y) = (0, -y_6, y_5, 0, 0, 0), v = x' + U e(x)
+// and, when the model carries the transom flow (seakeeping_model.h, transom_radiation.h),
+//   F -= B_line v + C_l,  C_l the line kernel's memory with v (its lag-0 share in B_line)
 // (radiation_memory.h for C_a, C_v; wave_excitation_series.h for F_exc; hydrostatics: -C x
 // (linear) or the actual-hull pressure plus the weight minus their value at rest in calm water
 // (nonlinear, hull_pressure.h: the mesh attitude is taken as the calm-water equilibrium, and the

@@ -5,7 +5,9 @@
 #   tag array, 1-based panel numbers and the edge as lines; its GDF export re-imported: the
 #   detection recovers the same panels, segments and edge; Wigley re-imported: none; the box
 #   barge: detected, none, the same panels given by number (same hull); bad lists refused
-#   naming the index and range; --transom-model off: another hull; all kept across a restart.
+#   naming the index and range; --transom-model off: another hull; coefficients of a coarse
+#   PHF: the model on puts the transom flow in the radiation (a note, larger B33 at low
+#   frequency), off does not; all kept across a restart.
 # Usage: transom_test.sh SERVER_BIN CLIENT_BIN TEST_DATA_DIR
 set -u
 SERVER_BIN=$1
@@ -115,6 +117,24 @@ on=$(sw --json hull add "PHF on" --builtin phf --transom-model on) || fail "on: 
 woff=$(sw --json hull add "wigley off" --builtin "wigley:panels=400" --transom-model off) || fail "$woff"
 [ "$(echo "$woff" | json_string id)" = "$(echo "$w" | json_string id)" ] \
   || fail "the switch changed the id of a hull without a transom"
+
+# --- coefficients: with the model on the radiation carries the transom flow ---
+# A coarse PHF (tables in seconds). The transom's lift raises the low-frequency heave damping
+# (tests/verification/transom_radiation_test.cc measures it on the full mesh).
+son=$(sw --json hull add "PHF coarse" --builtin "phf:panels=120") || fail "coarse on: $son"
+soff=$(sw --json hull add "PHF coarse off" --builtin "phf:panels=120" --transom-model off) || fail "$soff"
+for m in on off; do
+  id=$(if [ $m = on ]; then echo "$son"; else echo "$soff"; fi | json_string id)
+  sw coefficients "$id" --speed-kn 25 --omega 0.5:1.0:2 --memory-steps 60 --out "$WORK/c_$m" \
+    >"$WORK/c_$m.txt" 2>&1 || fail "coefficients ($m): $(cat "$WORK/c_$m.txt")"
+done
+grep -q "transom model on: the radiation" "$WORK/c_on.txt" || fail "no transom note: $(cat "$WORK/c_on.txt")"
+grep -q "transom model on" "$WORK/c_off.txt" && fail "transom note with the model off"
+b33() { awk -F, '!/^#/ && $2 == 3 && $3 == 3 { print $5; exit }' "$1"; }
+B_ON=$(b33 "$WORK/c_on_radiation.csv")
+B_OFF=$(b33 "$WORK/c_off_radiation.csv")
+awk -v a="$B_ON" -v b="$B_OFF" 'BEGIN { exit !(a > b && b > 0) }' \
+  || fail "B33 at 0.5 rad/s: model on $B_ON, off $B_OFF (on must be larger)"
 
 # --- restart: the summaries and the switch are stored ---
 stop_server

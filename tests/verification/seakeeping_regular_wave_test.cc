@@ -1,6 +1,7 @@
 // Small regular waves: the steady-state heave and pitch of a time-domain run (core/motion,
 // Runge-Kutta 4 with the radiation memory convolution) against the frequency-domain RAO built
-// independently from the same hydrodynamics (issue 5: within 2%).
+// independently from the same hydrodynamics (issue 5: within 2%); also with the transom flow in
+// the radiation (issue 6, second test).
 //
 // Frequency-domain reference: A(w_e), B(w_e) from the radiation impulse responses
 // (RadiationCoefficientsFromImpulse, the same taper as the run), FK + diffraction excitation
@@ -29,6 +30,9 @@
 #include "core/bem/radiation_impulse.h"
 #include "core/bem/rigid_body.h"
 #include "core/bem/wave_excitation.h"
+#include "core/mesh/clip.h"
+#include "core/mesh/hydrostatics.h"
+#include "core/mesh/parametric/builtin_hull.h"
 #include "core/motion/seakeeping_model.h"
 #include "core/motion/seakeeping_run.h"
 #include "core/waves/wave_component.h"
@@ -87,19 +91,17 @@ int Column(const RunResult& r, const std::string& name) {
   return 0;
 }
 
-TEST(SeakeepingRegularWaveTest, SteadyStateMatchesFrequencyDomainRao) {
-  const test_support::WigleySeakeepingCase wigley = test_support::MakeWigleySeakeepingCase(0.3);
-  ASSERT_TRUE(wigley.ok());
-  const SeakeepingModel& model = *wigley.model;
-  const bem::InfluenceTables& tables = *wigley.tables;
-  const mesh::Hydrostatics& hs = wigley.hydrostatics;
+// Runs in regular waves of amplitude `amplitude` at each lambda / L against the RAO of the
+// same model, heave and pitch free.
+void CompareRunsWithRaos(const SeakeepingModel& model, const mesh::Hydrostatics& hs, double length,
+                         double amplitude, const std::vector<double>& lambdas_over_l,
+                         const std::vector<FroudeKrylovModel>& fks) {
+  const bem::InfluenceTables& tables = model.tables();
   const double speed = tables.options().speed_m_s;
   const absl::StatusOr<bem::RigidBodyMatrices> rb = bem::MakeRigidBodyMatrices(hs, Eigen::Vector3d::Zero());
   ASSERT_TRUE(rb.ok());
-
-  std::printf("Wigley III Fn 0.3 head seas, a = %.3f m: run / RAO (heave, pitch)\n", kAmplitude);
-  for (const double lambda_over_l : {1.0, 1.25, 1.5, 2.0}) {
-    const double omega = std::sqrt(kG * 2.0 * kPi / (lambda_over_l * kL));
+  for (const double lambda_over_l : lambdas_over_l) {
+    const double omega = std::sqrt(kG * 2.0 * kPi / (lambda_over_l * length));
     const double we = bem::EncounterFrequency(omega, 180.0, speed, kG);
     // Frequency domain, heave and pitch free.
     const bem::RadiationCoefficients rc =
@@ -115,8 +117,8 @@ TEST(SeakeepingRegularWaveTest, SteadyStateMatchesFrequencyDomainRao) {
     }
     const bem::Vector6cd rao = bem::SolveFreeModes(z, x.froude_krylov + x.diffraction,
                                                    {false, false, true, false, true, false});
-    for (const FroudeKrylovModel fk : {FroudeKrylovModel::kLinear, FroudeKrylovModel::kNonlinear}) {
-      absl::StatusOr<waves::WaveComponent> wave = waves::RegularWaveFromPeriod(kAmplitude, 2 * kPi / omega, 180.0);
+    for (const FroudeKrylovModel fk : fks) {
+      absl::StatusOr<waves::WaveComponent> wave = waves::RegularWaveFromPeriod(amplitude, 2 * kPi / omega, 180.0);
       ASSERT_TRUE(wave.ok()) << wave.status();
       RunSettings s;
       s.duration_s = 40.0;
@@ -125,8 +127,8 @@ TEST(SeakeepingRegularWaveTest, SteadyStateMatchesFrequencyDomainRao) {
       s.cross_flow_cd = 0.0;  // the frequency-domain RAOs are potential flow only
       absl::StatusOr<RunResult> r = RunSeakeeping(model, {*wave}, s, nullptr);
       ASSERT_TRUE(r.ok()) << r.status();
-      const cd h = FitAmplitude(*r, Column(*r, "heave"), we, 25.0) / kAmplitude;
-      const cd p = FitAmplitude(*r, Column(*r, "pitch"), we, 25.0) / kAmplitude;
+      const cd h = FitAmplitude(*r, Column(*r, "heave"), we, 25.0) / amplitude;
+      const cd p = FitAmplitude(*r, Column(*r, "pitch"), we, 25.0) / amplitude;
       const double eh = std::abs(h) / std::abs(rao(2)) - 1.0, ep = std::abs(p) / std::abs(rao(4)) - 1.0;
       const double ph = std::arg(h / rao(2)), pp = std::arg(p / rao(4));
       std::printf("  lambda/L %.2f %-9s heave %.4f / %.4f (%+.2f%%, %+.2f deg)  pitch %.4f / %.4f rad/m (%+.2f%%, %+.2f deg)\n",
@@ -141,6 +143,65 @@ TEST(SeakeepingRegularWaveTest, SteadyStateMatchesFrequencyDomainRao) {
       EXPECT_LT(std::abs(pp), phase_bound) << lambda_over_l;
     }
   }
+}
+
+TEST(SeakeepingRegularWaveTest, SteadyStateMatchesFrequencyDomainRao) {
+  const test_support::WigleySeakeepingCase wigley = test_support::MakeWigleySeakeepingCase(0.3);
+  ASSERT_TRUE(wigley.ok());
+  std::printf("Wigley III Fn 0.3 head seas, a = %.3f m: run / RAO (heave, pitch)\n", kAmplitude);
+  CompareRunsWithRaos(*wigley.model, wigley.hydrostatics, kL, kAmplitude, {1.0, 1.25, 1.5, 2.0},
+                      {FroudeKrylovModel::kLinear, FroudeKrylovModel::kNonlinear});
+}
+
+// The same with the transom flow in the radiation (core/motion/transom_radiation.h): the run's
+// line-term memory (its own convolution with the effective velocities, the lag-0 share in the
+// damping) against the frequency-domain transform of the same responses. PHF at 25 kn, level,
+// mass = displacement, G at (LCB, 0, 0), k_yy 13.75 m; amplitude 0.05 m (k a <= 0.006);
+// linear model only (the nonlinear one is the Wigley case's). Measured at lambda / L 1, 1.5,
+// 2, 3: heave within 0.27 %, pitch within 0.63 %, phases within 0.23 deg; the bounds are those
+// of the Wigley case.
+TEST(SeakeepingRegularWaveTest, RunWithTheTransomFlowMatchesItsRao) {
+  constexpr double kRho = 1025.0;
+  absl::StatusOr<mesh::BuiltinHull> hull = mesh::MakeBuiltinHull("phf");
+  ASSERT_TRUE(hull.ok()) << hull.status();
+  absl::StatusOr<mesh::PanelMesh> wetted = mesh::ClipAtWaterplane(hull->surface, mesh::Attitude{});
+  ASSERT_TRUE(wetted.ok()) << wetted.status();
+  bem::InfluenceTableOptions o;
+  o.speed_m_s = 25.0 * 1852.0 / 3600.0;
+  o.gravity_m_s2 = kG;
+  o.water_density_kg_m3 = kRho;
+  absl::StatusOr<bem::InfluenceTables> tables = bem::InfluenceTables::Build(*wetted, o);
+  ASSERT_TRUE(tables.ok()) << tables.status();
+  mesh::HydrostaticsOptions ho;
+  ho.water_density_kg_m3 = kRho;
+  ho.gravity_m_s2 = kG;
+  absl::StatusOr<mesh::Hydrostatics> free = mesh::ComputeHydrostatics(*wetted, ho, std::nullopt);
+  ASSERT_TRUE(free.ok()) << free.status();
+  mesh::MassProperties mp;
+  mp.mass_kg = free->displacement_kg;
+  mp.centre_of_gravity_m = Eigen::Vector3d(free->centre_of_buoyancy_m.x(), 0.0, 0.0);
+  mp.radii_of_gyration_m = Eigen::Vector3d(3.4, 13.75, 13.75);
+  absl::StatusOr<mesh::Hydrostatics> hs = mesh::ComputeHydrostatics(*wetted, ho, mp);
+  ASSERT_TRUE(hs.ok()) << hs.status();
+  SeakeepingModelOptions mo;
+  mo.transom_model = true;
+  absl::StatusOr<std::shared_ptr<const SeakeepingModel>> model =
+      SeakeepingModel::Create(*tables, hull->surface, *hs, mo);
+  ASSERT_TRUE(model.ok()) << model.status();
+  ASSERT_TRUE((*model)->transom_flow());
+  {  // the direct route cannot carry the transom flow: refused, naming the field
+    RunSettings s;
+    s.duration_s = 1.0;
+    s.ramp_s = 0.0;
+    s.route = DisturbanceRoute::kDirect;
+    absl::StatusOr<RunResult> r = RunSeakeeping(**model, {}, s, nullptr);
+    ASSERT_FALSE(r.ok());
+    EXPECT_EQ(r.status().code(), absl::StatusCode::kInvalidArgument);
+    EXPECT_NE(r.status().message().find("route"), std::string::npos) << r.status();
+  }
+  std::printf("PHF 25 kn head seas, transom flow, a = 0.05 m: run / RAO (heave, pitch)\n");
+  CompareRunsWithRaos(**model, *hs, wetted->LengthX(), 0.05, {1.0, 1.5, 2.0, 3.0},
+                      {FroudeKrylovModel::kLinear});
 }
 
 }  // namespace

@@ -1,0 +1,81 @@
+#pragma once
+// Radiation impulse responses of a hull with a DRY transom (issue 6): the velocity problems of
+// bem/radiation_impulse.h solved with the source-doublet (Morino) time stepper of
+// core/lifting/unsteady_lifting.h on the hull without its transom face, a wake shed at the
+// transom edge and zero dynamic pressure at the last panel row (transom_lifting_surface.h), so
+// that the transom flow and its lift enter the added mass, the damping and the runs.
+//
+// Velocity problem of mode j, marched as a velocity STEP (the body condition d phi/dn = n_j from
+// t = 0+, the extra closing term 0): phi^n = mu^n, n = 1 .. steps + 1. Its split
+//   phi(t) = phi_inf H(t) + psi(t),   psi(0) = 0,
+// gives the impulse problem (x_j' = delta) as phi_inf delta(t) + chi(t), chi = psi'. phi_inf is
+// the quadratic extrapolation of mu^1, mu^2, mu^3 to t = 0 (exact when psi ~ t^2, the
+// non-lifting start where G^F(0) = 0); chi^n by central differences (mu^0 := phi_inf), chi^0 the
+// same quadratic's slope at 0. Forces: the Ogilvie-Tuck form of the source route
+// (radiation_impulse.h), F_k = rho int (dphi/dt n_k - m_k phi) dS, on the open hull, plus the
+// line integral that Tuck's theorem leaves at the transom edge C_T (Stokes on the open surface,
+// the n_1 terms and the waterline integral dropped as in the source route):
+//   U int n_3 dphi/dx dS = U oint_CT phi dy,   U int n_5 dphi/dx dS = U int n_3 phi dS - U oint_CT (x - x_r) phi dy
+// (dy along the edge towards +y, i.e. positive orientation for normals into the fluid), phi on
+// the edge from its last-row panels. The last-row panels themselves are left out of the
+// surface integrals (their pressure is zero by the closing condition). So
+//   A_inf,kj = -rho int phi_inf n_k dS,   f_kj = -rho int chi n_k dS       (as the source route)
+//   B_line,kj = rho U L_k(phi_inf),       K_line,kj = rho U L_k(chi)       (heave and pitch rows)
+// with L_3(phi) = oint phi dy, L_5(phi) = -oint (x - x_r) phi dy. These are the 3D counterparts of
+// the transom terms of strip theory (Salvesen, Tuck & Faltinsen 1970: B_33 += U a_33^A, ...).
+// Verified (tests/verification/transom_radiation_test.cc): on a hull without transom the march
+// reproduces the source route's A and B.
+// Why not the direct form (-rho U int n_k dphi/dx dS with the surface gradient of mu): measured
+// on the classic Wigley at Fn 0.4 it differs from the source route's direct form by a factor
+// up to 10 in B_55 at omega_e = 0.5 rad/s (first-order gradient at the waterline and the ends),
+// while the potentials agree within a few per cent.
+// Which pairs: on a y-symmetric half mesh the stepper solves the symmetric class only (surge,
+// heave, pitch); the antisymmetric pairs (sway, roll, yaw) are taken from the source route
+// (`source_route`, no transom flow). On a full mesh all six modes are marched.
+// The m-terms of the body condition act through the effective velocities as in the source route
+// (RadiationCoefficientsFromImpulse, seakeeping_run.h).
+//
+// Not included: the hydrostatic term of the transom condition for the moving edge (-g dz/U with
+// dz the edge's displacement: a displacement-proportional input, not a velocity one); the
+// incident wave at the edge (excitation keeps the source route); the panel-level responses
+// (sigma_inf, panel_chi, panel_b stay empty: the direct disturbance route of a run cannot use
+// this response).
+//
+// Units: SI; modes about the tables' reference point; frame of the wetted mesh.
+
+#include <optional>
+
+#include "absl/status/statusor.h"
+#include "core/bem/influence_tables.h"
+#include "core/bem/radiation_impulse.h"
+#include "core/mesh/panel_mesh.h"
+
+namespace seaway::motion {
+
+struct TransomRadiationOptions {
+  int steps = 0;    // record length in steps, t_0 .. t_steps; 0 = K. [0, 100000]
+  int threads = 0;  // 0 = hardware concurrency
+  // false: the whole wetted hull (transom face included) without a wake, the non-lifting
+  // Morino problem, even when the hull has a transom.
+  bool transom_flow = true;
+};
+
+// wetted: the wetted hull (with its transom tagged; a hydrodynamic clip is advised, see
+// calm_water.h transom_waterline_snap) in the frame of `tables`; source_route: the tables'
+// bem::ComputeRadiationImpulseResponse with the same record length. A hull without a transom
+// is solved whole without a wake (the Morino counterpart of the source route; for tests).
+// Errors: InvalidArgument for U = 0, bad options or a source_route of another record;
+// those of MakeTransomLiftingSurface, of the table builds and of the stepper.
+absl::StatusOr<bem::RadiationImpulseResponse> ComputeTransomRadiationImpulse(
+    const mesh::PanelMesh& wetted, const bem::InfluenceTables& tables,
+    const bem::RadiationImpulseResponse& source_route, const TransomRadiationOptions& options = {});
+
+// What the service uses: with U > 0 and a transom on the tables' wetted hull, the response
+// above on the clip of `hull_surface` (the whole hull in the tables' frame) at attitude zero
+// with the waterline snap `waterline_snap` (calm_water.h transom_waterline_snap, [0.001,
+// 0.4]); otherwise nullopt (the source route stands). Errors: as above and the clip's.
+absl::StatusOr<std::optional<bem::RadiationImpulseResponse>> TransomRadiationIfAny(
+    const bem::InfluenceTables& tables, const mesh::PanelMesh& hull_surface,
+    const bem::RadiationImpulseResponse& source_route, double waterline_snap, int steps = 0);
+
+}  // namespace seaway::motion
