@@ -52,7 +52,7 @@ absl::StatusOr<v1::Coefficients> CoefficientCalculator::Compute(
   }
   // The hull's transom model (Hull.transom.model_on): the radiation with the transom flow
   // (core/motion/transom_radiation.h), as the runs use it.
-  std::optional<bem::RadiationImpulseResponse> transom;
+  std::optional<motion::TransomModel> transom;
   if (hull->hull.transom().model_on()) {
     absl::StatusOr<bem::RadiationImpulseResponse> source =
         bem::ComputeRadiationImpulseResponse(*prepared->tables);
@@ -60,16 +60,19 @@ absl::StatusOr<v1::Coefficients> CoefficientCalculator::Compute(
     mesh::Attitude attitude;
     attitude.heave_m = prepared->key.heave_m;
     attitude.trim_rad = prepared->key.trim_rad;
-    absl::StatusOr<std::optional<bem::RadiationImpulseResponse>> t = motion::TransomRadiationIfAny(
+    absl::StatusOr<std::optional<motion::TransomModel>> t = motion::TransomModelIfAny(
         *prepared->tables, SurfaceAtAttitude(*hull, attitude), *source,
         motion::SeakeepingModelOptions{}.transom_waterline_snap);
     if (!t.ok()) return t.status();
     if (t->has_value()) {
       transom = std::move(**t);
-      options.radiation = &*transom;
+      options.radiation = &transom->radiation;
+      const motion::TransomHydrodynamics* flow = transom->flow.get();
+      options.diffraction = [flow](double omega, double heading) { return flow->Diffraction(omega, heading); };
+      options.diffraction_modes = flow->modes();
       out.add_warnings(
-          "transom model on: the radiation of surge, heave and pitch carries the transom flow "
-          "(source-doublet march with the wake); the excitation and the other modes do not");
+          "transom model on: the radiation and the diffraction of surge, heave and pitch carry "
+          "the transom flow (source-doublet problem with the wake); the other modes do not");
     }
   }
   absl::StatusOr<bem::HydrodynamicCoefficients> coefficients =

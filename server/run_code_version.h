@@ -14,6 +14,7 @@ namespace seaway::server {
 //    wave_point_sampler.h): records of version 3 differ at those levels.
 // 5: with the hull's transom model on (and a transom), the radiation of surge, heave and pitch
 //    carries the transom flow (core/motion/transom_radiation.h).
-inline constexpr int kRunCodeVersion = 5;
+// 6: ... and their diffraction (core/motion/transom_hydrodynamics.h).
+inline constexpr int kRunCodeVersion = 6;
 
 }  // namespace seaway::server

@@ -111,7 +111,12 @@ absl::StatusOr<HydrodynamicCoefficients> ComputeHydrodynamicCoefficients(
       if (!solver) {
         solver = std::make_shared<const HarmonicSolver>(tables, we, form == ForceForm::kDirect);
       }
-      const WaveExcitation x = ComputeWaveExcitation(tables, *solver, w, heading, form);
+      WaveExcitation x = ComputeWaveExcitation(tables, *solver, w, heading, form);
+      if (options.diffraction) {
+        absl::StatusOr<Vector6cd> d = options.diffraction(w, heading);
+        if (!d.ok()) return d.status();
+        for (const int q : options.diffraction_modes) x.diffraction(q) = (*d)(q);
+      }
       ex.omega_rad_s.push_back(w);
       ex.omega_e_rad_s.push_back(we);
       ex.froude_krylov.push_back(x.froude_krylov);

@@ -18,6 +18,7 @@
 // which also states the time-domain form for the runs).
 
 #include <complex>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -60,6 +61,11 @@ struct CoefficientOptions {
   // transom route of core/motion/transom_radiation.h, with the tables' U, dt and K). The
   // excitation keeps the tables' source route.
   const RadiationImpulseResponse* radiation = nullptr;
+  // A diffraction to use instead of the tables' for the modes `diffraction_modes` (0-based),
+  // per metre of amplitude as WaveExcitation::diffraction (e.g. the transom flow's,
+  // core/motion/transom_hydrodynamics.h); its errors are returned.
+  std::function<absl::StatusOr<Vector6cd>(double omega_rad_s, double heading_deg)> diffraction;
+  std::vector<int> diffraction_modes;
   absl::Status Validate() const;
 };
 

@@ -25,6 +25,15 @@ std::vector<int> ClassModes(const RankineSourceSystem& system, int cls) {
 
 }  // namespace
 
+Matrix6d SpeedTermDampingInf(const Matrix6d& a, double u) {
+  Matrix6d b = Matrix6d::Zero();
+  b.col(4) += u * a.col(2);
+  b.col(5) -= u * a.col(1);
+  b.row(4) -= u * a.row(2);
+  b.row(5) += u * a.row(1);
+  return b;
+}
+
 Matrix6cd ApplyBodyConditionSpeedTerms(const Matrix6cd& z, double speed_m_s, double omega) {
   const std::complex<double> q = speed_m_s / std::complex<double>(0.0, omega);  // U / (i w)
   Matrix6cd c = z;
@@ -157,13 +166,7 @@ absl::StatusOr<RadiationImpulseResponse> ComputeRadiationImpulseResponse(
     const int hi = std::min(steps, step + 1);
     out.kernel.row(step) = (out.f.row(hi) - out.f.row(lo)) / ((hi - lo) * dt);
   }
-  // omega -> infinity limit of the m-terms (B of the velocity problems vanishes there).
-  const Matrix6d& a = out.added_mass_inf;
-  out.damping_inf.setZero();
-  out.damping_inf.col(4) += u * a.col(2);
-  out.damping_inf.col(5) -= u * a.col(1);
-  out.damping_inf.row(4) -= u * a.row(2);
-  out.damping_inf.row(5) += u * a.row(1);
+  out.damping_inf = SpeedTermDampingInf(out.added_mass_inf, u);
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return out;
 }

@@ -106,6 +106,10 @@ struct RadiationImpulseResponse {
 
 using Matrix6cd = Eigen::Matrix<std::complex<double>, 6, 6>;
 
+// The omega -> infinity limit of the m-term rows and columns for an added mass A_inf (the
+// velocity problems' B vanishes there): B_k5 = U A_k3, B_5j = -U A_3j, ... (damping_inf above).
+Matrix6d SpeedTermDampingInf(const Matrix6d& added_mass_inf, double speed_m_s);
+
 // The m-term rows and columns above applied to the velocity problems' Z (speed U, w > 0).
 Matrix6cd ApplySpeedTerms(const Matrix6cd& z, double speed_m_s, double omega);
 // Only the body-condition columns (the direct force form has no row terms).

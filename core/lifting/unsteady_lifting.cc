@@ -1,5 +1,7 @@
 #include "core/lifting/unsteady_lifting.h"
 
+#include <complex>
+
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <atomic>
@@ -18,6 +20,28 @@ namespace {
 using Eigen::Vector3d;
 
 constexpr double kFourPi = 4.0 * 3.14159265358979323846;
+
+// The lag sums of a steady or harmonic state: a += sum_m c_m (dt / 4 pi) DP^m and
+// source -= sum_m c_m (dt / 4 pi) P^m over m = 1..lags (direct and image blocks: the symmetric
+// class), c_m = weight(m); only the top-left n x n of `a` is touched.
+template <typename Matrix, typename Weight>
+void AddMemorySums(const bem::MemoryTableView& doublets, const bem::MemoryTableView& sources, int n,
+                   int lags, double dt, const Weight& weight, Matrix& a, Matrix& source) {
+  for (int m = 1; m <= lags; ++m) {
+    const auto scale = weight(m) * (dt / kFourPi);
+    for (int s = 0; s < doublets.layout.images; ++s) {
+      const float* dblock = doublets.Block(m, bem::MemoryKernel::kPotential, s);
+      const float* sblock = sources.Block(m, bem::MemoryKernel::kPotential, s);
+      for (int i = 0; i < n; ++i) {
+        for (int j = 0; j < n; ++j) {
+          const std::size_t q = static_cast<std::size_t>(i) * n + j;
+          a(i, j) += scale * static_cast<double>(dblock[q]);
+          source(i, j) -= scale * static_cast<double>(sblock[q]);
+        }
+      }
+    }
+  }
+}
 
 // The y-mirror of a panel, corners reversed so its normal is the mirrored normal.
 std::array<Vector3d, 4> MirroredPanel(const std::array<Vector3d, 4>& c) {
@@ -292,24 +316,11 @@ absl::StatusOr<Eigen::VectorXd> UnsteadyLiftingStepper::SolveSteady(
   Eigen::VectorXd rhs = Eigen::VectorXd::Zero(n_body_ + n_strips_);
   Eigen::MatrixXd source = source_rankine_;
   if (doublet_memory_ != nullptr) {
-    const int n = n_body_;
     const double t_end = lags_ * dt_, t0 = (1.0 - taper_fraction) * t_end;
-    for (int m = 1; m <= lags_; ++m) {
+    AddMemorySums(*doublet_memory_, *source_memory_, n_body_, lags_, dt_, [&](int m) {
       const double t = m * dt_;
-      const double c = t <= t0 ? 1.0 : 0.5 * (1.0 + std::cos(3.14159265358979323846 * (t - t0) / (t_end - t0)));
-      const double scale = c * dt_ / kFourPi;
-      for (int s = 0; s < doublet_memory_->layout.images; ++s) {
-        const float* dblock = doublet_memory_->Block(m, bem::MemoryKernel::kPotential, s);
-        const float* sblock = source_memory_->Block(m, bem::MemoryKernel::kPotential, s);
-        for (int i = 0; i < n; ++i) {
-          for (int j = 0; j < n; ++j) {
-            const std::size_t q = static_cast<std::size_t>(i) * n + j;
-            a(i, j) += scale * dblock[q];
-            source(i, j) -= scale * sblock[q];
-          }
-        }
-      }
-    }
+      return t <= t0 ? 1.0 : 0.5 * (1.0 + std::cos(3.14159265358979323846 * (t - t0) / (t_end - t0)));
+    }, a, source);
   }
   rhs.head(n_body_) = -source * sigma;
   rhs.tail(n_strips_) = -ClosingConstant(sigma, extra);
@@ -319,6 +330,43 @@ absl::StatusOr<Eigen::VectorXd> UnsteadyLiftingStepper::SolveSteady(
         absl::StrFormat("unsteady lifting: singular steady system (rcond %g)", lu.rcond()));
   }
   return Eigen::VectorXd(lu.solve(rhs));
+}
+
+absl::StatusOr<Eigen::VectorXcd> UnsteadyLiftingStepper::SolveHarmonic(
+    const Eigen::VectorXcd& sigma, const Eigen::VectorXcd& extra, double omega) const {
+  if (absl::Status s = CheckStepInput(sigma.real(), extra.real()); !s.ok()) return s;
+  if (absl::Status s = CheckStepInput(sigma.imag(), extra.imag()); !s.ok()) return s;
+  if (!std::isfinite(omega)) return absl::InvalidArgumentError("unsteady lifting: omega_e is not finite");
+  using cd = std::complex<double>;
+  const auto phase = [&](int lag) { return std::exp(cd(0.0, -omega * lag * dt_)); };
+  Eigen::MatrixXcd a = matrix_.cast<cd>();
+  // The backward difference's previous value, mu^(n-1) = mu^n exp(-i w dt).
+  for (int k = 0; k < n_strips_; ++k) {
+    for (const WeightedPanel& w : strips_[static_cast<std::size_t>(k)].last_row) {
+      a(n_body_ + k, w.panel) += phase(1) * (w.weight / (speed_ * dt_));
+    }
+  }
+  // Older wake rows: w^(n-r) = w^n exp(-i w r dt).
+  for (int r = 1; r < lags_; ++r) {
+    Eigen::MatrixXd rows = wake_rankine_[static_cast<std::size_t>(r)];
+    if (!wake_memory_.empty()) rows += wake_memory_[static_cast<std::size_t>(r)];
+    a.block(0, n_body_, n_body_, n_strips_) += phase(r) * rows.cast<cd>();
+  }
+  Eigen::MatrixXcd source = source_rankine_.cast<cd>();
+  if (doublet_memory_ != nullptr) {
+    AddMemorySums(*doublet_memory_, *source_memory_, n_body_, lags_, dt_, phase, a, source);
+  }
+  Eigen::VectorXcd rhs(n_body_ + n_strips_);
+  rhs.head(n_body_) = -source * sigma;
+  rhs.tail(n_strips_) = -(ClosingConstant(sigma.real(), extra.real()).cast<cd>() +
+                          cd(0.0, 1.0) * ClosingConstant(sigma.imag(), extra.imag()).cast<cd>());
+  Eigen::PartialPivLU<Eigen::MatrixXcd> lu(a);
+  const Eigen::VectorXcd x = lu.solve(rhs);
+  if (!x.allFinite()) {
+    return absl::FailedPreconditionError(
+        absl::StrFormat("unsteady lifting: singular harmonic system at omega_e %g rad/s", omega));
+  }
+  return x;
 }
 
 absl::Status UnsteadyLiftingStepper::Step(const Eigen::VectorXd& sigma,

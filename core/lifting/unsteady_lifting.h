@@ -48,6 +48,7 @@
 
 #include <Eigen/Core>
 #include <Eigen/LU>
+#include <complex>
 #include <vector>
 
 #include "absl/status/status.h"
@@ -103,6 +104,17 @@ class UnsteadyLiftingStepper {
   absl::StatusOr<Eigen::VectorXd> SolveSteady(const Eigen::VectorXd& sigma,
                                               const Eigen::VectorXd& extra,
                                               double taper_fraction = 0.0) const;
+
+  // The periodic steady state of the march under harmonic sigma and extra,
+  // sigma^n = Re{S exp(i w t_n)}, extra^n = Re{E exp(i w t_n)} (w = omega_e, rad/s, any sign),
+  // in one complex (N + n) solve (the history is not touched): every lagged quantity carries
+  // exp(-i w t_lag), untapered, as the time-domain march reaches it in a long run (the
+  // lifting counterpart of bem/harmonic_response.h). At w = 0 it is SolveSteady's system.
+  // Returns the complex amplitudes of mu (N) then of the newest wake row (n).
+  // InvalidArgument for wrong sizes or non-finite values.
+  absl::StatusOr<Eigen::VectorXcd> SolveHarmonic(const Eigen::VectorXcd& sigma,
+                                                 const Eigen::VectorXcd& extra,
+                                                 double omega_e_rad_s) const;
 
   int steps() const { return steps_; }
   int body_panels() const { return n_body_; }

@@ -53,11 +53,15 @@ absl::StatusOr<std::shared_ptr<const SeakeepingModel>> SeakeepingModel::Create(
   ro.steps = options.radiation_record_steps;
   absl::StatusOr<bem::RadiationImpulseResponse> r = bem::ComputeRadiationImpulseResponse(tables, ro);
   if (!r.ok()) return r.status();
+  std::shared_ptr<const TransomHydrodynamics> transom;
   if (options.transom_model) {
-    absl::StatusOr<std::optional<bem::RadiationImpulseResponse>> lifting = TransomRadiationIfAny(
+    absl::StatusOr<std::optional<TransomModel>> t = TransomModelIfAny(
         tables, hull_surface, *r, options.transom_waterline_snap, options.radiation_record_steps);
-    if (!lifting.ok()) return lifting.status();
-    if (lifting->has_value()) r = std::move(**lifting);
+    if (!t.ok()) return t.status();
+    if (t->has_value()) {
+      r = std::move((*t)->radiation);
+      transom = (*t)->flow;
+    }
   }
 
   std::shared_ptr<SeakeepingModel> m(new SeakeepingModel());
@@ -65,6 +69,7 @@ absl::StatusOr<std::shared_ptr<const SeakeepingModel>> SeakeepingModel::Create(
   m->hull_surface_ = hull_surface.symmetry().about_y0 ? hull_surface.Mirrored() : hull_surface;
   m->hydrostatics_ = hydrostatics;
   m->radiation_ = *std::move(r);
+  m->transom_ = std::move(transom);
   m->mass_ = rb->mass;
   m->options_ = options;
   const int steps = m->radiation_.steps;

@@ -22,6 +22,7 @@
 #include "core/mesh/hydrostatics.h"
 #include "core/mesh/panel_mesh.h"
 #include "core/motion/cross_flow_drag.h"
+#include "core/motion/transom_hydrodynamics.h"
 
 namespace seaway::motion {
 
@@ -35,9 +36,11 @@ struct SeakeepingModelOptions {
   int radiation_record_steps = 0;
   int cross_flow_strips = 20;  // strips of the viscous cross-flow damping over the length, [1, 1000]
   // The transom model (issue 6): when the wetted hull carries a transom and U > 0, the
-  // radiation of the symmetric modes comes from the source-doublet march with the transom wake
-  // (transom_radiation.h) on a hydrodynamic clip of hull_surface (waterline snap
-  // transom_waterline_snap, as calm_water.h), the antisymmetric ones from the tables.
+  // radiation and the diffraction of the symmetric modes come from the source-doublet problem
+  // with the transom wake (transom_radiation.h, transom_hydrodynamics.h) on a hydrodynamic clip
+  // of hull_surface (waterline snap transom_waterline_snap, as calm_water.h), the
+  // antisymmetric ones from the tables. Keeps that problem's tables in memory (about 460 MB for
+  // the 378-panel PHF at K 100).
   bool transom_model = false;
   double transom_waterline_snap = 0.3;
 };
@@ -65,8 +68,10 @@ class SeakeepingModel {
   const Eigen::MatrixXd& tapered_response() const { return tapered_f_; }
   // The transom line kernel times the taper, (steps + 1) x 36; empty without the transom flow.
   const Eigen::MatrixXd& tapered_line_kernel() const { return tapered_line_; }
-  // Whether the radiation carries the transom flow (transom_radiation.h).
-  bool transom_flow() const { return radiation_.line_kernel.size() > 0; }
+  // Whether the radiation and the diffraction carry the transom flow (transom_radiation.h).
+  bool transom_flow() const { return transom_ != nullptr; }
+  // The transom flow's problem, for the diffraction of the runs; null without it.
+  const TransomHydrodynamics* transom_hydrodynamics() const { return transom_.get(); }
   const bem::Matrix6d& mass_matrix() const { return mass_; }        // about the mesh origin
   const bem::Matrix6d& restoring() const { return hydrostatics_.restoring; }
   // Strips of the viscous cross-flow damping with their section shape and C_D (cross_flow_drag.h).
@@ -80,6 +85,7 @@ class SeakeepingModel {
   mesh::PanelMesh hull_surface_;
   mesh::Hydrostatics hydrostatics_;
   bem::RadiationImpulseResponse radiation_;
+  std::shared_ptr<const TransomHydrodynamics> transom_;
   Eigen::MatrixXd tapered_f_;
   Eigen::MatrixXd tapered_line_;
   bem::Matrix6d mass_ = bem::Matrix6d::Zero();

@@ -314,7 +314,8 @@ absl::StatusOr<RunResult> RunSeakeeping(const SeakeepingModel& model,
     parts.diffraction = settings.route == DisturbanceRoute::kResponse;
     parts.froude_krylov = !nonlinear;
     if (parts.diffraction || parts.froude_krylov) {
-      absl::StatusOr<WaveExcitationSeries> ex = WaveExcitationSeries::Create(model.tables(), components, parts);
+      absl::StatusOr<WaveExcitationSeries> ex = WaveExcitationSeries::Create(
+          model.tables(), components, parts, parts.diffraction ? model.transom_hydrodynamics() : nullptr);
       if (!ex.ok()) return ex.status();
       d.excitation = *std::move(ex);
     }

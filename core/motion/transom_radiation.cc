@@ -14,105 +14,30 @@
 #include "core/mesh/transom_detection.h"
 
 namespace seaway::motion {
-namespace {
-
-// The transom lifting surface of `wetted`, or the whole hull without strips.
-absl::StatusOr<lifting::TransomLiftingSurface> LiftingBody(const mesh::PanelMesh& wetted,
-                                                            bool transom_flow) {
-  if (transom_flow && mesh::DescribeTransom(wetted).has_transom()) return lifting::MakeTransomLiftingSurface(wetted);
-  lifting::TransomLiftingSurface tl;
-  tl.surface = lifting::WithoutStrips(wetted);
-  for (int j = 0; j < wetted.panel_count(); ++j) tl.wetted_panel.push_back(j);
-  return tl;
-}
-
-// Generalised normals (n, (c - r) x n) of the body panels, N x 6.
-Eigen::MatrixXd ModeNormals(const mesh::PanelMesh& body, const Eigen::Vector3d& reference) {
-  Eigen::MatrixXd n(body.panel_count(), 6);
-  for (int i = 0; i < body.panel_count(); ++i) {
-    const mesh::PanelGeometry& g = body.geometry()[static_cast<std::size_t>(i)];
-    n.block<1, 3>(i, 0) = g.normal.transpose();
-    n.block<1, 3>(i, 3) = (g.centroid - reference).cross(g.normal).transpose();
-  }
-  return n;
-}
-
-}  // namespace
 
 absl::StatusOr<bem::RadiationImpulseResponse> ComputeTransomRadiationImpulse(
-    const mesh::PanelMesh& wetted, const bem::InfluenceTables& tables,
-    const bem::RadiationImpulseResponse& source_route, const TransomRadiationOptions& options) {
+    const TransomHydrodynamics& flow, const bem::RadiationImpulseResponse& source_route, int steps_option) {
   const auto start = std::chrono::steady_clock::now();
-  const bem::InfluenceTableOptions& to = tables.options();
+  const bem::InfluenceTableOptions& to = flow.options();
   const double u = to.speed_m_s, dt = to.time_step_s, rho = to.water_density_kg_m3;
   const int lags = to.lags;
-  if (!(u > 0.0)) {
-    return absl::InvalidArgumentError("transom radiation: the tables' speed must be > 0 (a dry transom needs way on)");
-  }
-  if (options.steps < 0 || options.steps > 100000) {
+  if (steps_option < 0 || steps_option > 100000) {
     return absl::InvalidArgumentError(
-        absl::StrFormat("transom radiation: steps = %d is outside [0, 100000]", options.steps));
+        absl::StrFormat("transom radiation: steps = %d is outside [0, 100000]", steps_option));
   }
-  const int steps = options.steps > 0 ? options.steps : lags;
+  const int steps = steps_option > 0 ? steps_option : lags;
   if (source_route.steps != steps || source_route.f.rows() != steps + 1 ||
       source_route.time_step_s != dt) {
     return absl::InvalidArgumentError(absl::StrFormat(
         "transom radiation: the source-route response has %d steps of %g s, expected %d of %g s",
         source_route.steps, source_route.time_step_s, steps, dt));
   }
-  if (wetted.symmetry().about_y0 != tables.y_symmetric()) {
-    return absl::InvalidArgumentError("transom radiation: the wetted mesh and the tables differ in y symmetry");
-  }
-  absl::StatusOr<lifting::TransomLiftingSurface> tl = LiftingBody(wetted, options.transom_flow);
-  if (!tl.ok()) return tl.status();
-  const lifting::LiftingSurface& surface = tl->surface;
-  const mesh::PanelMesh& body = surface.body;
-  const int n = body.panel_count();
-
-  bem::MemoryTableOptions mo = to.memory_options();
-  mo.time_derivatives = false;
-  mo.threads = options.threads;
-  bem::MemoryTables doublets;
-  absl::StatusOr<bem::MemoryTables> sources = bem::BuildMemoryTables(body, mo, {}, &doublets);
-  if (!sources.ok()) return sources.status();
-  const bem::MemoryTableView source_view = sources->view(), doublet_view = doublets.view();
-  lifting::UnsteadyLiftingOptions lo;
-  lo.speed_m_s = u;
-  lo.time_step_s = dt;
-  lo.wake_rows = lags;
-  lo.source_memory = &source_view;
-  lo.doublet_memory = &doublet_view;
-  lo.gravity_m_s2 = to.gravity_m_s2;
-  lo.threads = options.threads;
-  absl::StatusOr<lifting::UnsteadyLiftingStepper> prototype =
-      lifting::UnsteadyLiftingStepper::Create(surface, lo);
-  if (!prototype.ok()) return prototype.status();
-
-  // Force weights: hf n_k dS per panel, zero on the last rows (zero pressure there).
-  const double hull_factor = body.symmetry().about_y0 ? 2.0 : 1.0;
-  const Eigen::MatrixXd normals = ModeNormals(body, to.reference_point_m);
-  Eigen::MatrixXd weights(n, 6);
-  for (int i = 0; i < n; ++i) {
-    weights.row(i) = hull_factor * body.geometry()[static_cast<std::size_t>(i)].area * normals.row(i);
-  }
-  // Line weights: L_k(phi) = line.col(k) . phi, the transom edge's int phi dy (heave) and
-  // -int (x - x_r) phi dy (pitch), phi at the edge from its last-row panels.
-  Eigen::MatrixXd line = Eigen::MatrixXd::Zero(n, 6);
-  for (const lifting::TrailingEdgeStrip& s : surface.strips) {
-    const double dy = hull_factor * (s.edge[1].y() - s.edge[0].y());
-    const double x = 0.5 * (s.edge[0].x() + s.edge[1].x()) - to.reference_point_m.x();
-    const double share = 1.0 / static_cast<double>(s.last_row.size());
-    for (const lifting::WeightedPanel& w : s.last_row) {
-      weights.row(w.panel).setZero();
-      line(w.panel, 2) += share * dy;
-      line(w.panel, 4) -= share * x * dy;
-    }
-  }
-
-  std::vector<int> modes;
-  for (int k = 0; k < 6; ++k) {
-    if (!body.symmetry().about_y0 || k == 0 || k == 2 || k == 4) modes.push_back(k);
-  }
+  const lifting::LiftingSurface& surface = flow.lifting_body().surface;
+  const int n = surface.body.panel_count();
+  const Eigen::MatrixXd& normals = flow.normals();
+  const Eigen::MatrixXd& weights = flow.weights();
+  const Eigen::MatrixXd& line = flow.line();
+  const std::vector<int>& modes = flow.modes();
 
   // Start from the source route (its antisymmetric pairs stay).
   bem::RadiationImpulseResponse out;
@@ -126,7 +51,7 @@ absl::StatusOr<bem::RadiationImpulseResponse> ComputeTransomRadiationImpulse(
 
   const Eigen::VectorXd no_extra = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(surface.strips.size()));
   for (const int j : modes) {
-    lifting::UnsteadyLiftingStepper stepper = *prototype;
+    lifting::UnsteadyLiftingStepper stepper = flow.Stepper();
     const Eigen::VectorXd sigma = normals.col(j);
     Eigen::MatrixXd mu(n, steps + 2);  // column m = mu^m, m = 1 .. steps + 1 (0: phi_inf)
     for (int m = 1; m <= steps + 1; ++m) {
@@ -158,19 +83,13 @@ absl::StatusOr<bem::RadiationImpulseResponse> ComputeTransomRadiationImpulse(
     const int lo_m = std::max(0, m - 1), hi_m = std::min(steps, m + 1);
     out.kernel.row(m) = (out.f.row(hi_m) - out.f.row(lo_m)) / ((hi_m - lo_m) * dt) + out.line_kernel.row(m);
   }
-  // omega -> infinity limit of the m-terms (as the source route; the line part is
-  // line_damping_inf).
-  const bem::Matrix6d& a = out.added_mass_inf;
-  out.damping_inf.setZero();
-  out.damping_inf.col(4) += u * a.col(2);
-  out.damping_inf.col(5) -= u * a.col(1);
-  out.damping_inf.row(4) -= u * a.row(2);
-  out.damping_inf.row(5) += u * a.row(1);
+  // omega -> infinity limit of the m-terms (the line part is line_damping_inf).
+  out.damping_inf = bem::SpeedTermDampingInf(out.added_mass_inf, u);
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return out;
 }
 
-absl::StatusOr<std::optional<bem::RadiationImpulseResponse>> TransomRadiationIfAny(
+absl::StatusOr<std::optional<TransomModel>> TransomModelIfAny(
     const bem::InfluenceTables& tables, const mesh::PanelMesh& hull_surface,
     const bem::RadiationImpulseResponse& source_route, double waterline_snap, int steps) {
   if (!(tables.options().speed_m_s > 0.0) || !mesh::DescribeTransom(tables.wetted()).has_transom()) {
@@ -181,13 +100,18 @@ absl::StatusOr<std::optional<bem::RadiationImpulseResponse>> TransomRadiationIfA
   absl::StatusOr<mesh::PanelMesh> hydrodynamic =
       mesh::ClipAtWaterplane(hull_surface, mesh::Attitude{}, snapped);
   if (!hydrodynamic.ok()) return hydrodynamic.status();
-  TransomRadiationOptions o;
-  o.steps = steps;
-  o.threads = tables.options().threads;
-  absl::StatusOr<bem::RadiationImpulseResponse> r =
-      ComputeTransomRadiationImpulse(*hydrodynamic, tables, source_route, o);
+  if (hydrodynamic->symmetry().about_y0 != tables.y_symmetric()) {
+    return absl::InvalidArgumentError("transom model: the hull surface and the tables differ in y symmetry");
+  }
+  TransomModel m;
+  absl::StatusOr<std::shared_ptr<const TransomHydrodynamics>> flow =
+      TransomHydrodynamics::Create(*hydrodynamic, tables.options());
+  if (!flow.ok()) return flow.status();
+  m.flow = *std::move(flow);
+  absl::StatusOr<bem::RadiationImpulseResponse> r = ComputeTransomRadiationImpulse(*m.flow, source_route, steps);
   if (!r.ok()) return r.status();
-  return std::optional<bem::RadiationImpulseResponse>(*std::move(r));
+  m.radiation = *std::move(r);
+  return std::optional<TransomModel>(std::move(m));
 }
 
 }  // namespace seaway::motion

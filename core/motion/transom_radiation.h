@@ -37,44 +37,41 @@
 //
 // Not included: the hydrostatic term of the transom condition for the moving edge (-g dz/U with
 // dz the edge's displacement: a displacement-proportional input, not a velocity one); the
-// incident wave at the edge (excitation keeps the source route); the panel-level responses
-// (sigma_inf, panel_chi, panel_b stay empty: the direct disturbance route of a run cannot use
-// this response).
+// panel-level responses (sigma_inf, panel_chi, panel_b stay empty: the direct disturbance
+// route of a run cannot use this response). The diffraction with the transom flow is
+// TransomHydrodynamics::Diffraction (transom_hydrodynamics.h).
 //
 // Units: SI; modes about the tables' reference point; frame of the wetted mesh.
 
+#include <memory>
 #include <optional>
 
 #include "absl/status/statusor.h"
 #include "core/bem/influence_tables.h"
 #include "core/bem/radiation_impulse.h"
 #include "core/mesh/panel_mesh.h"
+#include "core/motion/transom_hydrodynamics.h"
 
 namespace seaway::motion {
 
-struct TransomRadiationOptions {
-  int steps = 0;    // record length in steps, t_0 .. t_steps; 0 = K. [0, 100000]
-  int threads = 0;  // 0 = hardware concurrency
-  // false: the whole wetted hull (transom face included) without a wake, the non-lifting
-  // Morino problem, even when the hull has a transom.
-  bool transom_flow = true;
+// flow: the set-up problem (transom_hydrodynamics.h) with the tables' U, dt, K;
+// source_route: the tables' bem::ComputeRadiationImpulseResponse with the record length
+// `steps` (0 = K). Errors: InvalidArgument for a source_route of another record or steps out
+// of range; the stepper's.
+absl::StatusOr<bem::RadiationImpulseResponse> ComputeTransomRadiationImpulse(
+    const TransomHydrodynamics& flow, const bem::RadiationImpulseResponse& source_route, int steps = 0);
+
+// What the service and the runs use: the problem and its radiation.
+struct TransomModel {
+  std::shared_ptr<const TransomHydrodynamics> flow;  // for the diffraction
+  bem::RadiationImpulseResponse radiation;
 };
 
-// wetted: the wetted hull (with its transom tagged; a hydrodynamic clip is advised, see
-// calm_water.h transom_waterline_snap) in the frame of `tables`; source_route: the tables'
-// bem::ComputeRadiationImpulseResponse with the same record length. A hull without a transom
-// is solved whole without a wake (the Morino counterpart of the source route; for tests).
-// Errors: InvalidArgument for U = 0, bad options or a source_route of another record;
-// those of MakeTransomLiftingSurface, of the table builds and of the stepper.
-absl::StatusOr<bem::RadiationImpulseResponse> ComputeTransomRadiationImpulse(
-    const mesh::PanelMesh& wetted, const bem::InfluenceTables& tables,
-    const bem::RadiationImpulseResponse& source_route, const TransomRadiationOptions& options = {});
-
-// What the service uses: with U > 0 and a transom on the tables' wetted hull, the response
-// above on the clip of `hull_surface` (the whole hull in the tables' frame) at attitude zero
-// with the waterline snap `waterline_snap` (calm_water.h transom_waterline_snap, [0.001,
-// 0.4]); otherwise nullopt (the source route stands). Errors: as above and the clip's.
-absl::StatusOr<std::optional<bem::RadiationImpulseResponse>> TransomRadiationIfAny(
+// With U > 0 and a transom on the tables' wetted hull: the model above on the clip of
+// `hull_surface` (the whole hull in the tables' frame) at attitude zero with the waterline snap
+// `waterline_snap` (calm_water.h transom_waterline_snap, [0.001, 0.4]); otherwise nullopt
+// (the source route stands). Errors: as above and the clip's.
+absl::StatusOr<std::optional<TransomModel>> TransomModelIfAny(
     const bem::InfluenceTables& tables, const mesh::PanelMesh& hull_surface,
     const bem::RadiationImpulseResponse& source_route, double waterline_snap, int steps = 0);
 

@@ -14,13 +14,19 @@ namespace {
 using cd = std::complex<double>;
 using Vector6cd = Eigen::Matrix<cd, 6, 1>;
 
-Vector6cd Transfer(const bem::InfluenceTables& t, double omega, double heading, ExcitationParts parts) {
+absl::StatusOr<Vector6cd> Transfer(const bem::InfluenceTables& t, const TransomHydrodynamics* transom,
+                                   double omega, double heading, ExcitationParts parts) {
   if (!parts.diffraction) {
     return parts.froude_krylov ? bem::ComputeFroudeKrylov(t, omega, heading) : Vector6cd::Zero();
   }
   const double we = bem::EncounterFrequency(omega, heading, t.options().speed_m_s, t.options().gravity_m_s2);
   const bem::HarmonicSolver solver(t, we);
-  const bem::WaveExcitation x = bem::ComputeWaveExcitation(t, solver, omega, heading);
+  bem::WaveExcitation x = bem::ComputeWaveExcitation(t, solver, omega, heading);
+  if (transom != nullptr) {
+    absl::StatusOr<Vector6cd> d = transom->Diffraction(omega, heading);
+    if (!d.ok()) return d.status();
+    for (const int q : transom->modes()) x.diffraction(q) = (*d)(q);
+  }
   return parts.froude_krylov ? Vector6cd(x.diffraction + x.froude_krylov) : x.diffraction;
 }
 
@@ -28,7 +34,7 @@ Vector6cd Transfer(const bem::InfluenceTables& t, double omega, double heading, 
 
 absl::StatusOr<WaveExcitationSeries> WaveExcitationSeries::Create(
     const bem::InfluenceTables& tables, const std::vector<waves::WaveComponent>& components,
-    ExcitationParts parts) {
+    ExcitationParts parts, const TransomHydrodynamics* transom) {
   const int n = static_cast<int>(components.size());
   for (int m = 0; m < n; ++m) {
     const absl::Status s = waves::ValidateWaveComponent(components[static_cast<std::size_t>(m)],
@@ -43,7 +49,9 @@ absl::StatusOr<WaveExcitationSeries> WaveExcitationSeries::Create(
   if (n <= kExactComponents || !parts.diffraction) {  // Froude-Krylov alone is cheap: exact
     for (int m = 0; m < n; ++m) {
       const waves::WaveComponent& w = components[static_cast<std::size_t>(m)];
-      out.x_.col(m) = Transfer(tables, w.omega_rad_s, w.heading_deg, parts);
+      absl::StatusOr<Vector6cd> x = Transfer(tables, transom, w.omega_rad_s, w.heading_deg, parts);
+      if (!x.ok()) return x.status();
+      out.x_.col(m) = *x;
     }
   } else {
     std::map<double, std::vector<int>> by_heading;
@@ -58,7 +66,9 @@ absl::StatusOr<WaveExcitationSeries> WaveExcitationSeries::Create(
       std::vector<Vector6cd> xg(static_cast<std::size_t>(grid));
       for (int i = 0; i < grid; ++i) {
         const double w = grid == 1 ? lo : lo + (hi - lo) * i / (grid - 1);
-        xg[static_cast<std::size_t>(i)] = Transfer(tables, w, heading, parts);
+        absl::StatusOr<Vector6cd> x = Transfer(tables, transom, w, heading, parts);
+        if (!x.ok()) return x.status();
+        xg[static_cast<std::size_t>(i)] = *x;
       }
       for (int m : members) {
         const double w = components[static_cast<std::size_t>(m)].omega_rad_s;

@@ -17,6 +17,7 @@
 
 #include "absl/status/statusor.h"
 #include "core/bem/influence_tables.h"
+#include "core/motion/transom_hydrodynamics.h"
 #include "core/waves/wave_component.h"
 
 namespace seaway::motion {
@@ -34,9 +35,12 @@ inline constexpr int kGridFrequencies = 48;
 
 class WaveExcitationSeries {
  public:
+  // transom: when given (not owned), the diffraction of its modes comes from the transom flow
+  // (transom_hydrodynamics.h), the other modes' from the tables.
   static absl::StatusOr<WaveExcitationSeries> Create(const bem::InfluenceTables& tables,
                                                      const std::vector<waves::WaveComponent>& components,
-                                                     ExcitationParts parts);
+                                                     ExcitationParts parts,
+                                                     const TransomHydrodynamics* transom = nullptr);
   // F(t) times `scale` (the ramp), N and N m about the mesh origin.
   Vector6d Force(double t_s, double scale) const;
   // X per unit amplitude of component m (diffraction [+ Froude-Krylov]).

@@ -107,7 +107,12 @@ void CompareRunsWithRaos(const SeakeepingModel& model, const mesh::Hydrostatics&
     const bem::RadiationCoefficients rc =
         bem::RadiationCoefficientsFromImpulse(model.radiation(), {we}, bem::kDefaultTaperFraction);
     const bem::HarmonicSolver solver(tables, we);
-    const bem::WaveExcitation x = bem::ComputeWaveExcitation(tables, solver, omega, 180.0);
+    bem::WaveExcitation x = bem::ComputeWaveExcitation(tables, solver, omega, 180.0);
+    if (const TransomHydrodynamics* transom = model.transom_hydrodynamics(); transom != nullptr) {
+      absl::StatusOr<bem::Vector6cd> d = transom->Diffraction(omega, 180.0);
+      ASSERT_TRUE(d.ok()) << d.status();
+      for (const int q : transom->modes()) x.diffraction(q) = (*d)(q);
+    }
     Eigen::Matrix<cd, 6, 6> z;
     for (int i = 0; i < 6; ++i) {
       for (int j = 0; j < 6; ++j) {
@@ -153,13 +158,15 @@ TEST(SeakeepingRegularWaveTest, SteadyStateMatchesFrequencyDomainRao) {
                       {FroudeKrylovModel::kLinear, FroudeKrylovModel::kNonlinear});
 }
 
-// The same with the transom flow in the radiation (core/motion/transom_radiation.h): the run's
-// line-term memory (its own convolution with the effective velocities, the lag-0 share in the
-// damping) against the frequency-domain transform of the same responses. PHF at 25 kn, level,
+// The same with the transom flow in the radiation and the diffraction
+// (core/motion/transom_radiation.h, transom_hydrodynamics.h): the run's line-term memory (its
+// own convolution with the effective velocities, the lag-0 share in the damping) and its
+// excitation series against the frequency-domain transform of the same responses. PHF at 25 kn, level,
 // mass = displacement, G at (LCB, 0, 0), k_yy 13.75 m; amplitude 0.05 m (k a <= 0.006);
 // linear model only (the nonlinear one is the Wigley case's). Measured at lambda / L 1, 1.5,
-// 2, 3: heave within 0.27 %, pitch within 0.63 %, phases within 0.23 deg; the bounds are those
-// of the Wigley case.
+// 2, 3: heave within 1.53 % (at lambda / L 1, where the heave RAO is down to 0.056 m/m and
+// the fit's O((w_e dt)^3) interpolation residual counts most; elsewhere within 0.17 %), pitch
+// within 0.53 %, phases within 0.37 deg; the bounds are those of the Wigley case.
 TEST(SeakeepingRegularWaveTest, RunWithTheTransomFlowMatchesItsRao) {
   constexpr double kRho = 1025.0;
   absl::StatusOr<mesh::BuiltinHull> hull = mesh::MakeBuiltinHull("phf");

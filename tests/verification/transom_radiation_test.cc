@@ -14,6 +14,13 @@
 //    morino_source_agreement_test.cc), 10 % on the heave-pitch couplings (differences of
 //    larger terms; the surge-heave-pitch coupling at the ends carries most of the two
 //    formulations' difference); 3 % on A_inf.
+//    Diffraction of head waves (transom_hydrodynamics.h against bem::ComputeWaveExcitation),
+//    lambda / L 1.5-4 (omega_e dt <= 0.34): max |X_D - X_D,source| over the peak of the source
+//    route's total excitation |X_FK + X_D|: heave 0.018, pitch 0.053; over the peak of X_D
+//    alone 0.081 and 0.291 (the pitch diffraction is a difference of the i w_e and m-term parts;
+//    at lambda / L 1, omega_e dt 0.45, the heave diffraction differs by 25 %). Bound 8 % of the
+//    total (what the motions see). The harmonic state itself is checked against the march in
+//    the PHF test.
 // 2. The PHF at 25 kn with its dry transom. The transom-edge line term is the 3D form of strip
 //    theory's transom terms (Salvesen, Tuck & Faltinsen 1970, "Ship motions and sea loads",
 //    Trans. SNAME 78: B_33 = B_33^0 + U a_33^A, A_33 = A_33^0 - U b_33^A / omega^2): its
@@ -31,7 +38,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <complex>
 #include <cstdio>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -41,7 +50,11 @@
 #include "core/mesh/clip.h"
 #include "core/mesh/parametric/builtin_hull.h"
 #include "core/mesh/transom_detection.h"
+#include "core/bem/harmonic_response.h"
+#include "core/bem/wave_excitation.h"
+#include "core/motion/transom_hydrodynamics.h"
 #include "core/motion/transom_radiation.h"
+#include "core/lifting/unsteady_lifting.h"
 
 namespace seaway::motion {
 namespace {
@@ -100,8 +113,10 @@ double PeakRelativeDifference(const std::vector<bem::Matrix6d>& a, const std::ve
 TEST(TransomRadiationTest, HullWithoutTransomReproducesTheSourceRoute) {
   const Case c = Build("wigley", 0.4 * std::sqrt(kG * 3.0), 1e-3);
   ASSERT_FALSE(mesh::DescribeTransom(c.wetted).has_transom());
-  absl::StatusOr<bem::RadiationImpulseResponse> morino =
-      ComputeTransomRadiationImpulse(c.wetted, *c.tables, c.source);
+  absl::StatusOr<std::shared_ptr<const TransomHydrodynamics>> flow =
+      TransomHydrodynamics::Create(c.wetted, c.tables->options());
+  ASSERT_TRUE(flow.ok()) << flow.status();
+  absl::StatusOr<bem::RadiationImpulseResponse> morino = ComputeTransomRadiationImpulse(**flow, c.source);
   ASSERT_TRUE(morino.ok()) << morino.status();
   EXPECT_EQ(morino->line_damping_inf, bem::Matrix6d::Zero());
   EXPECT_EQ(morino->line_kernel.cwiseAbs().maxCoeff(), 0.0);
@@ -115,6 +130,29 @@ TEST(TransomRadiationTest, HullWithoutTransomReproducesTheSourceRoute) {
     std::printf("A_inf%d%d: Morino %.5g, source %.5g (%+.2f %%)\n", k + 1, k + 1,
                 morino->added_mass_inf(k, k), c.source.added_mass_inf(k, k), 100.0 * rel);
     EXPECT_LT(std::abs(rel), 0.03);
+  }
+  // The diffraction of head waves, the same problem by the two formulations.
+  const bem::InfluenceTableOptions& to = c.tables->options();
+  double diff[6] = {}, peak[6] = {}, peak_total[6] = {};
+  for (const double lambda_over_l : {1.5, 2.0, 3.0, 4.0}) {
+    const double omega = std::sqrt(kG * 2.0 * 3.14159265358979323846 / (lambda_over_l * 3.0));
+    absl::StatusOr<bem::Vector6cd> xm = (*flow)->Diffraction(omega, 180.0);
+    ASSERT_TRUE(xm.ok()) << xm.status();
+    const double we = bem::EncounterFrequency(omega, 180.0, to.speed_m_s, kG);
+    const bem::HarmonicSolver solver(*c.tables, we);
+    const bem::WaveExcitation xs = bem::ComputeWaveExcitation(*c.tables, solver, omega, 180.0);
+    for (const int q : {2, 4}) {
+      diff[q] = std::max(diff[q], std::abs((*xm)(q) - xs.diffraction(q)));
+      peak[q] = std::max(peak[q], std::abs(xs.diffraction(q)));
+      peak_total[q] = std::max(peak_total[q], std::abs(xs.diffraction(q) + xs.froude_krylov(q)));
+      std::printf("lambda/L %.1f: X_D%d Morino %.4g%+.4gi, source %.4g%+.4gi\n", lambda_over_l, q + 1,
+                  (*xm)(q).real(), (*xm)(q).imag(), xs.diffraction(q).real(), xs.diffraction(q).imag());
+    }
+  }
+  for (const int q : {2, 4}) {
+    std::printf("diffraction %d: max |X_D - X_D,source| / peak of X_D %.3f, / peak of X_FK + X_D %.3f\n",
+                q + 1, diff[q] / peak[q], diff[q] / peak_total[q]);
+    EXPECT_LT(diff[q] / peak_total[q], 0.08) << "X_D" << q + 1;
   }
   const int pairs[4][2] = {{2, 2}, {4, 4}, {2, 4}, {4, 2}};
   for (const auto& p : pairs) {
@@ -133,8 +171,10 @@ TEST(TransomRadiationTest, PhfTransomTermsHaveTheStripTheorySignAndSize) {
   const double u = 25.0 * 1852.0 / 3600.0;
   const Case c = Build("phf", u, 0.3);
   ASSERT_TRUE(mesh::DescribeTransom(c.wetted).has_transom());
-  absl::StatusOr<bem::RadiationImpulseResponse> lifting =
-      ComputeTransomRadiationImpulse(c.wetted, *c.tables, c.source);
+  const bem::InfluenceTableOptions& to = c.tables->options();
+  absl::StatusOr<std::shared_ptr<const TransomHydrodynamics>> flow = TransomHydrodynamics::Create(c.wetted, to);
+  ASSERT_TRUE(flow.ok()) << flow.status();
+  absl::StatusOr<bem::RadiationImpulseResponse> lifting = ComputeTransomRadiationImpulse(**flow, c.source);
   ASSERT_TRUE(lifting.ok()) << lifting.status();
 
   // The beam of the transom edge: twice the largest |y| of its vertices (half mesh).
@@ -156,6 +196,33 @@ TEST(TransomRadiationTest, PhfTransomTermsHaveTheStripTheorySignAndSize) {
     std::printf("A_inf%d%d: transom route %.5g, source route %.5g (%+.2f %%)\n", k + 1, k + 1,
                 lifting->added_mass_inf(k, k), c.source.added_mass_inf(k, k), 100.0 * rel);
     EXPECT_LT(std::abs(rel), 0.03);
+  }
+  // The harmonic steady state of the stepper (SolveHarmonic) is where the march settles: heave
+  // forced at omega_e 1.5 rad/s for 30 s; and at omega_e = 0 it is SolveSteady's state.
+  {
+    lifting::UnsteadyLiftingStepper stepper = (*flow)->Stepper();
+    const Eigen::VectorXd n3 = (*flow)->normals().col(2);
+    const Eigen::VectorXd zero = Eigen::VectorXd::Zero(stepper.strips());
+    const double we = 1.5, dt = to.time_step_s;
+    const int steps = 600;
+    for (int m = 1; m <= steps; ++m) {
+      ASSERT_TRUE(stepper.Step(n3 * std::cos(we * m * dt), zero).ok());
+    }
+    absl::StatusOr<Eigen::VectorXcd> h =
+        stepper.SolveHarmonic(n3.cast<std::complex<double>>(), zero.cast<std::complex<double>>(), we);
+    ASSERT_TRUE(h.ok()) << h.status();
+    const Eigen::VectorXd settled =
+        (h->head(stepper.body_panels()) * std::exp(std::complex<double>(0.0, we * steps * dt))).real();
+    const double rel = (stepper.mu() - settled).norm() / settled.norm();
+    std::printf("march after %d steps against SolveHarmonic: relative difference %.2e\n", steps, rel);
+    EXPECT_LT(rel, 1e-3);
+    absl::StatusOr<Eigen::VectorXcd> h0 =
+        stepper.SolveHarmonic(n3.cast<std::complex<double>>(), zero.cast<std::complex<double>>(), 0.0);
+    absl::StatusOr<Eigen::VectorXd> s0 = stepper.SolveSteady(n3, zero, 0.0);
+    ASSERT_TRUE(h0.ok() && s0.ok());
+    const double rel0 = (h0->real() - *s0).norm() / s0->norm();
+    std::printf("SolveHarmonic at 0 against SolveSteady: %.2e\n", rel0);
+    EXPECT_LT(rel0, 1e-10);
   }
   const std::vector<double> w = {0.5};
   const bem::RadiationCoefficients a =
