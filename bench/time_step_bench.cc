@@ -53,6 +53,8 @@
 #include "core/bem/source_time_stepper.h"
 #include "core/lifting/transom_lifting_surface.h"
 #include "core/lifting/unsteady_lifting.h"
+#include "core/motion/transom_hydrodynamics.h"
+#include "core/motion/transom_radiation.h"
 #include "core/mesh/clip.h"
 #include "core/mesh/parametric/builtin_hull.h"
 
@@ -336,6 +338,55 @@ void BM_LiftingStep(benchmark::State& state) {
 BENCHMARK(BM_LiftingStep)
     ->Name("LiftingStep")
     ->Iterations(20)
+    ->UseManualTime()
+    ->Unit(benchmark::kMillisecond);
+
+// The transom flow of the runs and coefficients (core/motion/transom_hydrodynamics.h,
+// transom_radiation.h) on the same hull at 25 kn: its set-up (own tables and stepper), the
+// radiation marches of surge, heave and pitch (K + 1 steps each) and one diffraction
+// (a complex (N + n) assembly over the K lags and its LU) per wave frequency; printed on
+// stderr next to the non-lifting tables' build time.
+void BM_TransomFlow(benchmark::State& state) {
+  static std::shared_ptr<const seaway::motion::TransomHydrodynamics> flow;
+  static double setup_s = 0.0, radiation_s = 0.0;
+  if (!flow) {
+    const bem::InfluenceTables& tables = Tables(1);
+    const auto t0 = std::chrono::steady_clock::now();
+    auto f = seaway::motion::TransomHydrodynamics::Create(Hull(), tables.options());
+    const auto t1 = std::chrono::steady_clock::now();
+    if (!f.ok()) std::exit(1);
+    flow = *f;
+    auto source = bem::ComputeRadiationImpulseResponse(tables);
+    if (!source.ok()) std::exit(1);
+    const auto t2 = std::chrono::steady_clock::now();
+    auto r = seaway::motion::ComputeTransomRadiationImpulse(*flow, *source);
+    const auto t3 = std::chrono::steady_clock::now();
+    if (!r.ok()) std::exit(1);
+    setup_s = std::chrono::duration<double>(t1 - t0).count();
+    radiation_s = std::chrono::duration<double>(t3 - t2).count();
+  }
+  double best = 1e30;
+  double omega = 0.6;
+  for (auto _ : state) {
+    const auto t0 = std::chrono::steady_clock::now();
+    auto x = flow->Diffraction(omega, 180.0);
+    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (!x.ok()) std::exit(1);
+    benchmark::DoNotOptimize(x->data());
+    best = std::min(best, s);
+    state.SetIterationTime(s);
+    omega += 0.1;
+  }
+  state.counters["setup_s"] = setup_s;
+  state.counters["radiation_s"] = radiation_s;
+  state.counters["diffraction_best_s"] = best;
+  std::fprintf(stderr,
+               "transom flow 25 kn: set-up %.1f s, radiation marches %.1f s, diffraction best %.3f s "
+               "per frequency\n", setup_s, radiation_s, best);
+}
+BENCHMARK(BM_TransomFlow)
+    ->Name("TransomFlow")
+    ->Iterations(5)
     ->UseManualTime()
     ->Unit(benchmark::kMillisecond);
 
