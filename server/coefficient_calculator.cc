@@ -53,15 +53,17 @@ absl::StatusOr<v1::Coefficients> CoefficientCalculator::Compute(
   // The hull's transom model (Hull.transom.model_on): the radiation with the transom flow
   // (core/motion/transom_radiation.h), as the runs use it.
   std::optional<motion::TransomModel> transom;
+  std::optional<bem::RadiationImpulseResponse> source_route;
   if (hull->hull.transom().model_on()) {
     absl::StatusOr<bem::RadiationImpulseResponse> source =
         bem::ComputeRadiationImpulseResponse(*prepared->tables);
     if (!source.ok()) return source.status();
+    source_route = *std::move(source);
     mesh::Attitude attitude;
     attitude.heave_m = prepared->key.heave_m;
     attitude.trim_rad = prepared->key.trim_rad;
     absl::StatusOr<std::optional<motion::TransomModel>> t = motion::TransomModelIfAny(
-        *prepared->tables, SurfaceAtAttitude(*hull, attitude), *source,
+        *prepared->tables, SurfaceAtAttitude(*hull, attitude), *source_route,
         motion::SeakeepingModelOptions{}.transom_waterline_snap);
     if (!t.ok()) return t.status();
     if (t->has_value()) {
@@ -73,6 +75,8 @@ absl::StatusOr<v1::Coefficients> CoefficientCalculator::Compute(
       out.add_warnings(
           "transom model on: the radiation and the diffraction of surge, heave and pitch carry "
           "the transom flow (source-doublet problem with the wake); the other modes do not");
+    } else {
+      options.radiation = &*source_route;  // no transom: the source route, computed once
     }
   }
   absl::StatusOr<bem::HydrodynamicCoefficients> coefficients =

@@ -52,6 +52,18 @@ absl::Status CoefficientOptions::Validate() const {
     return absl::InvalidArgumentError(
         absl::StrFormat("taper_fraction = %g: must be in [0, 0.9]", taper_fraction));
   }
+  if (radiation != nullptr && direct_force_form) {
+    return absl::InvalidArgumentError(
+        "radiation: a given radiation response is used in the Ogilvie-Tuck form; direct_force_form must be false");
+  }
+  for (const int q : diffraction_modes) {
+    if (q < 0 || q > 5) {
+      return absl::InvalidArgumentError(absl::StrFormat("diffraction_modes: mode %d is outside [0, 5]", q));
+    }
+  }
+  if (!diffraction_modes.empty() && !diffraction) {
+    return absl::InvalidArgumentError("diffraction_modes given without a diffraction function");
+  }
   return absl::OkStatus();
 }
 
@@ -70,6 +82,13 @@ absl::StatusOr<HydrodynamicCoefficients> ComputeHydrodynamicCoefficients(
       options.radiation != nullptr ? absl::StatusOr<RadiationImpulseResponse>(*options.radiation)
                                    : ComputeRadiationImpulseResponse(tables);
   if (!impulse.ok()) return impulse.status();
+  if (impulse->speed_m_s != u || impulse->time_step_s != tables.options().time_step_s ||
+      impulse->lags != tables.options().lags) {
+    return absl::InvalidArgumentError(absl::StrFormat(
+        "radiation: the given response is for U %g m/s, dt %g s, K %d; the tables for %g, %g, %d",
+        impulse->speed_m_s, impulse->time_step_s, impulse->lags, u, tables.options().time_step_s,
+        tables.options().lags));
+  }
   const double tail = impulse->WorstTailRatio();
   if (tail > kTailWarning) {
     out.warnings.push_back(absl::StrFormat(

@@ -271,6 +271,11 @@ absl::StatusOr<RunResult> RunSeakeeping(const SeakeepingModel& model,
   d.rho = model.density_kg_m3();
   d.g = model.gravity_m_s2();
   d.a_inf = model.radiation().added_mass_inf;
+  // The trapezoid's lag-0 share of the rate memory, (dt/2) f(0) v'(t) (RadiationMemory starts at
+  // lag 1): zero for the source route (f(0) = 0); the transom route's f(0) is not.
+  for (int k = 0; k < 6; ++k) {
+    for (int j = 0; j < 6; ++j) d.a_inf(k, j) += 0.5 * model.time_step_s() * model.tapered_response()(0, 6 * k + j);
+  }
   if (model.transom_flow()) {
     if (settings.route == DisturbanceRoute::kDirect) {
       return absl::InvalidArgumentError(

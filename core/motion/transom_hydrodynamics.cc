@@ -110,9 +110,7 @@ absl::StatusOr<std::shared_ptr<const TransomHydrodynamics>> TransomHydrodynamics
       }
     }
   }
-  for (int k = 0; k < 6; ++k) {
-    if (!body.symmetry().about_y0 || k == 0 || k == 2 || k == 4) h->modes_.push_back(k);
-  }
+  h->modes_ = {0, 2, 4};  // the line weights exist for heave and pitch only (header)
   h->build_seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return std::shared_ptr<const TransomHydrodynamics>(std::move(h));
 }

@@ -47,8 +47,8 @@ class TransomHydrodynamics {
   const lifting::TransomLiftingSurface& lifting_body() const { return body_; }
   // A fresh stepper at rest (a copy of the prototype).
   lifting::UnsteadyLiftingStepper Stepper() const { return *stepper_; }
-  // The modes the stepper solves: surge, heave, pitch on a half mesh (symmetric class), all six
-  // on a full mesh.
+  // The modes the transom flow gives: surge, heave, pitch (the symmetric class of a half mesh;
+  // on a full mesh too, since the edge's line term is derived for heave and pitch only).
   const std::vector<int>& modes() const { return modes_; }
   // Per body panel: generalised normals (n, (c - r) x n), N x 6; the force weights hf n_k dS,
   // zero on the last rows, N x 6; the line weights, N x 6 (columns 2 and 4), 1/m.. x m.
@@ -65,8 +65,10 @@ class TransomHydrodynamics {
   // incident pressure in the transom condition (total pressure zero at the last rows), force as
   // above; plus the Froude-Krylov corrections of a dry transom: + int_last p_W n_k dS (the last
   // rows carry no total pressure) and + int_face p_W n_k dS over the transom face of `wetted`
-  // (dry, but in the mean hull's Froude-Krylov). InvalidArgument for omega <= 0 or non-finite
-  // values; FailedPrecondition for a singular system.
+  // (dry, but in the mean hull's Froude-Krylov). These corrections are linear, on the mean
+  // hull, also when a run integrates the Froude-Krylov pressure on the actual hull.
+  // InvalidArgument for omega <= 0 or non-finite values; FailedPrecondition for a singular
+  // system. Const and thread-safe (no mutable state).
   absl::StatusOr<bem::Vector6cd> Diffraction(double omega_rad_s, double heading_deg) const;
 
  private:

@@ -1,6 +1,7 @@
 #include "core/motion/transom_radiation.h"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <vector>
 
@@ -26,6 +27,11 @@ absl::StatusOr<bem::RadiationImpulseResponse> ComputeTransomRadiationImpulse(
         absl::StrFormat("transom radiation: steps = %d is outside [0, 100000]", steps_option));
   }
   const int steps = steps_option > 0 ? steps_option : lags;
+  if (steps < 2) {
+    return absl::InvalidArgumentError(absl::StrFormat(
+        "transom radiation: a record of %d steps is too short (at least 2: the impulsive part is "
+        "extrapolated from the first three)", steps));
+  }
   if (source_route.steps != steps || source_route.f.rows() != steps + 1 ||
       source_route.time_step_s != dt) {
     return absl::InvalidArgumentError(absl::StrFormat(
@@ -53,23 +59,37 @@ absl::StatusOr<bem::RadiationImpulseResponse> ComputeTransomRadiationImpulse(
   for (const int j : modes) {
     lifting::UnsteadyLiftingStepper stepper = flow.Stepper();
     const Eigen::VectorXd sigma = normals.col(j);
-    Eigen::MatrixXd mu(n, steps + 2);  // column m = mu^m, m = 1 .. steps + 1 (0: phi_inf)
-    for (int m = 1; m <= steps + 1; ++m) {
+    // A window of mu^(m-1), mu^m, mu^(m+1) (the march's first three steps give phi_inf).
+    std::array<Eigen::VectorXd, 3> first;
+    for (Eigen::VectorXd& v : first) {
       if (absl::Status s = stepper.Step(sigma, no_extra); !s.ok()) return s;
-      mu.col(m) = stepper.mu();
+      v = stepper.mu();
     }
-    const Eigen::VectorXd phi_inf = 3.0 * mu.col(1) - 3.0 * mu.col(2) + mu.col(3);
-    mu.col(0) = phi_inf;
+    const Eigen::VectorXd phi_inf = 3.0 * first[0] - 3.0 * first[1] + first[2];
     const Eigen::VectorXd a_inf = -rho * weights.transpose() * phi_inf;
     const Eigen::VectorXd b_line = rho * u * line.transpose() * phi_inf;
     for (const int k : modes) {
       out.added_mass_inf(k, j) = a_inf(k);
       out.line_damping_inf(k, j) = b_line(k);
     }
+    Eigen::VectorXd previous = phi_inf, current = first[0], next = first[1];  // mu^(m-1), mu^m, mu^(m+1)
     for (int m = 0; m <= steps; ++m) {
-      const Eigen::VectorXd chi =
-          m == 0 ? Eigen::VectorXd((-2.5 * mu.col(1) + 4.0 * mu.col(2) - 1.5 * mu.col(3)) / dt)
-                 : Eigen::VectorXd((mu.col(m + 1) - mu.col(m - 1)) / (2.0 * dt));
+      Eigen::VectorXd chi;
+      if (m == 0) {
+        chi = (-2.5 * first[0] + 4.0 * first[1] - 1.5 * first[2]) / dt;
+      } else {
+        if (m >= 2) {  // advance the window: next = mu^(m+1)
+          previous = std::move(current);
+          current = std::move(next);
+          if (m + 1 <= 3) {
+            next = first[static_cast<std::size_t>(m)];
+          } else {
+            if (absl::Status s = stepper.Step(sigma, no_extra); !s.ok()) return s;
+            next = stepper.mu();
+          }
+        }
+        chi = (next - previous) / (2.0 * dt);
+      }
       const Eigen::VectorXd f = -rho * weights.transpose() * chi;
       const Eigen::VectorXd kl = rho * u * line.transpose() * chi;
       for (const int k : modes) {
@@ -108,6 +128,12 @@ absl::StatusOr<std::optional<TransomModel>> TransomModelIfAny(
       TransomHydrodynamics::Create(*hydrodynamic, tables.options());
   if (!flow.ok()) return flow.status();
   m.flow = *std::move(flow);
+  if (!m.flow->has_transom()) {
+    return absl::FailedPreconditionError(absl::StrFormat(
+        "transom model: the wetted hull has a transom but its hydrodynamic clip (waterline snap "
+        "%g) has no transom edge left; register the hull with --transom-model off",
+        waterline_snap));
+  }
   absl::StatusOr<bem::RadiationImpulseResponse> r = ComputeTransomRadiationImpulse(*m.flow, source_route, steps);
   if (!r.ok()) return r.status();
   m.radiation = *std::move(r);

@@ -9,9 +9,10 @@
 // t = 0+, the extra closing term 0): phi^n = mu^n, n = 1 .. steps + 1. Its split
 //   phi(t) = phi_inf H(t) + psi(t),   psi(0) = 0,
 // gives the impulse problem (x_j' = delta) as phi_inf delta(t) + chi(t), chi = psi'. phi_inf is
-// the quadratic extrapolation of mu^1, mu^2, mu^3 to t = 0 (exact when psi ~ t^2, the
-// non-lifting start where G^F(0) = 0); chi^n by central differences (mu^0 := phi_inf), chi^0 the
-// same quadratic's slope at 0. Forces: the Ogilvie-Tuck form of the source route
+// the quadratic extrapolation of mu^1, mu^2, mu^3 to t = 0 (exact when psi^n is quadratic in n;
+// the non-lifting march has psi^1 = 0, its first step seeing no memory yet, and psi^n close to
+// c n (n - 1)); chi^n by central differences (mu^0 := phi_inf), chi^0 the same quadratic's slope
+// at 0 (not zero: the run adds the trapezoid's lag-0 share (dt/2) f(0) to A_inf). Forces: the Ogilvie-Tuck form of the source route
 // (radiation_impulse.h), F_k = rho int (dphi/dt n_k - m_k phi) dS, on the open hull, plus the
 // line integral that Tuck's theorem leaves at the transom edge C_T (Stokes on the open surface,
 // the n_1 terms and the waterline integral dropped as in the source route):
@@ -29,9 +30,9 @@
 // on the classic Wigley at Fn 0.4 it differs from the source route's direct form by a factor
 // up to 10 in B_55 at omega_e = 0.5 rad/s (first-order gradient at the waterline and the ends),
 // while the potentials agree within a few per cent.
-// Which pairs: on a y-symmetric half mesh the stepper solves the symmetric class only (surge,
-// heave, pitch); the antisymmetric pairs (sway, roll, yaw) are taken from the source route
-// (`source_route`, no transom flow). On a full mesh all six modes are marched.
+// Which pairs: surge, heave, pitch (TransomHydrodynamics::modes(); the symmetric class of a half
+// mesh); the pairs with sway, roll or yaw are taken from the source route (`source_route`, no
+// transom flow).
 // The m-terms of the body condition act through the effective velocities as in the source route
 // (RadiationCoefficientsFromImpulse, seakeeping_run.h).
 //

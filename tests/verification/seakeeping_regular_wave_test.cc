@@ -164,9 +164,9 @@ TEST(SeakeepingRegularWaveTest, SteadyStateMatchesFrequencyDomainRao) {
 // excitation series against the frequency-domain transform of the same responses. PHF at 25 kn, level,
 // mass = displacement, G at (LCB, 0, 0), k_yy 13.75 m; amplitude 0.05 m (k a <= 0.006);
 // linear model only (the nonlinear one is the Wigley case's). Measured at lambda / L 1, 1.5,
-// 2, 3: heave within 1.53 % (at lambda / L 1, where the heave RAO is down to 0.056 m/m and
-// the fit's O((w_e dt)^3) interpolation residual counts most; elsewhere within 0.17 %), pitch
-// within 0.53 %, phases within 0.37 deg; the bounds are those of the Wigley case.
+// 2, 3: heave and pitch within 0.01 %, phases within 0.01 deg (before the run took the
+// trapezoid's lag-0 share (dt/2) f(0) into A_inf, the transom route's f(0) being non-zero:
+// heave 1.53 % off at lambda / L 1); the bounds are those of the Wigley case.
 TEST(SeakeepingRegularWaveTest, RunWithTheTransomFlowMatchesItsRao) {
   constexpr double kRho = 1025.0;
   absl::StatusOr<mesh::BuiltinHull> hull = mesh::MakeBuiltinHull("phf");
