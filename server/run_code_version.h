@@ -15,6 +15,7 @@ namespace seaway::server {
 // 5: with the hull's transom model on (and a transom), the radiation of surge, heave and pitch
 //    carries the transom flow (core/motion/transom_radiation.h).
 // 6: ... and their diffraction (core/motion/transom_hydrodynamics.h).
-inline constexpr int kRunCodeVersion = 6;
+// 7: the rate memory's lag-0 share (dt/2) f(0) in A_inf (non-zero for the transom route only).
+inline constexpr int kRunCodeVersion = 7;
 
 }  // namespace seaway::server
