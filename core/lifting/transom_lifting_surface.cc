@@ -1,5 +1,7 @@
 #include "core/lifting/transom_lifting_surface.h"
 
+#include "core/mesh/transom_detection.h"
+
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
@@ -105,6 +107,18 @@ Eigen::VectorXd TransomLiftingSurface::HydrostaticClosingTerm(double speed_m_s,
     extra[static_cast<int>(k)] = -last_row_weight[k] * gravity_m_s2 * last_row_z_m[k] / speed_m_s;
   }
   return extra;
+}
+
+TransomLiftingSurface WholeBodyWithoutStrips(const mesh::PanelMesh& wetted) {
+  TransomLiftingSurface tl;
+  tl.surface = WithoutStrips(wetted);
+  for (int j = 0; j < wetted.panel_count(); ++j) tl.wetted_panel.push_back(j);
+  return tl;
+}
+
+absl::StatusOr<TransomLiftingSurface> MakeTransomOrWholeBody(const mesh::PanelMesh& wetted) {
+  if (mesh::DescribeTransom(wetted).has_transom()) return MakeTransomLiftingSurface(wetted);
+  return WholeBodyWithoutStrips(wetted);
 }
 
 }  // namespace seaway::lifting

@@ -46,4 +46,12 @@ struct TransomLiftingSurface {
 // segment and panel); InvalidArgument for about_x0 symmetry.
 absl::StatusOr<TransomLiftingSurface> MakeTransomLiftingSurface(const mesh::PanelMesh& wetted);
 
+// The whole wetted hull as a body without strips (no wake; wetted_panel the identity).
+TransomLiftingSurface WholeBodyWithoutStrips(const mesh::PanelMesh& wetted);
+
+// The body of a forward-speed Morino solution: MakeTransomLiftingSurface when the mesh has a
+// transom (tagged panels and an edge), otherwise WholeBodyWithoutStrips (the non-lifting
+// problem). Errors: MakeTransomLiftingSurface's.
+absl::StatusOr<TransomLiftingSurface> MakeTransomOrWholeBody(const mesh::PanelMesh& wetted);
+
 }  // namespace seaway::lifting

@@ -8,22 +8,11 @@
 
 #include "absl/strings/str_format.h"
 #include "core/bem/wave_excitation.h"
-#include "core/mesh/transom_detection.h"
 
 namespace seaway::motion {
 namespace {
 
 using cd = std::complex<double>;
-
-// The transom lifting surface of `wetted`, or the whole hull without strips.
-absl::StatusOr<lifting::TransomLiftingSurface> LiftingBody(const mesh::PanelMesh& wetted,
-                                                            bool transom_flow) {
-  if (transom_flow && mesh::DescribeTransom(wetted).has_transom()) return lifting::MakeTransomLiftingSurface(wetted);
-  lifting::TransomLiftingSurface tl;
-  tl.surface = lifting::WithoutStrips(wetted);
-  for (int j = 0; j < wetted.panel_count(); ++j) tl.wetted_panel.push_back(j);
-  return tl;
-}
 
 // The incident wave of wave_excitation.h at a point with a normal (per metre of amplitude):
 // p_W / rho and d phi_W / dn.
@@ -53,9 +42,13 @@ absl::StatusOr<std::shared_ptr<const TransomHydrodynamics>> TransomHydrodynamics
   }
   std::shared_ptr<TransomHydrodynamics> h(new TransomHydrodynamics());
   h->options_ = options;
-  absl::StatusOr<lifting::TransomLiftingSurface> tl = LiftingBody(wetted, transom_flow);
-  if (!tl.ok()) return tl.status();
-  h->body_ = *std::move(tl);
+  if (transom_flow) {
+    absl::StatusOr<lifting::TransomLiftingSurface> tl = lifting::MakeTransomOrWholeBody(wetted);
+    if (!tl.ok()) return tl.status();
+    h->body_ = *std::move(tl);
+  } else {
+    h->body_ = lifting::WholeBodyWithoutStrips(wetted);
+  }
   const lifting::LiftingSurface& surface = h->body_.surface;
   const mesh::PanelMesh& body = surface.body;
   const int n = body.panel_count();

@@ -9,7 +9,6 @@
 #include "core/lifting/surface_gradient.h"
 #include "core/lifting/transom_lifting_surface.h"
 #include "core/lifting/unsteady_lifting.h"
-#include "core/mesh/transom_detection.h"
 
 namespace seaway::motion {
 
@@ -20,15 +19,8 @@ absl::StatusOr<TransomSteadyFlow> SolveTransomSteadyFlow(const mesh::PanelMesh& 
     return absl::InvalidArgumentError(
         absl::StrFormat("transom steady flow: speed %g m/s: must be in (0, 100]", u));
   }
-  absl::StatusOr<lifting::TransomLiftingSurface> tl;
-  if (mesh::DescribeTransom(wetted).has_transom()) {
-    tl = lifting::MakeTransomLiftingSurface(wetted);
-    if (!tl.ok()) return tl.status();
-  } else {  // the whole hull, no strips
-    tl = lifting::TransomLiftingSurface{};
-    tl->surface = lifting::WithoutStrips(wetted);
-    for (int j = 0; j < wetted.panel_count(); ++j) tl->wetted_panel.push_back(j);
-  }
+  absl::StatusOr<lifting::TransomLiftingSurface> tl = lifting::MakeTransomOrWholeBody(wetted);
+  if (!tl.ok()) return tl.status();
   const lifting::LiftingSurface& surface = tl->surface;
   bem::MemoryTableOptions mo;
   mo.speed_m_s = u;
