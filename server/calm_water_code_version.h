@@ -11,6 +11,8 @@ namespace seaway::server {
 //    with the dry transom and its wake by default), and the Morino own-panel fix.
 // 3: the settled-within-noise stop refuses a slow drift (80a1702 stored the PHF at 50 kn as
 //    settled with a remaining trim step 8.5 times the tolerance).
-inline constexpr int kCalmWaterCodeVersion = 3;
+// 4: the step relaxation doubles back after a slow approach (the PHF at 50 kn crept at 1/16 and
+//    did not converge in 20 iterations).
+inline constexpr int kCalmWaterCodeVersion = 4;
 
 }  // namespace seaway::server

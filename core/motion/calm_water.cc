@@ -23,10 +23,161 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr double kMaxTrimStepRad = 0.02;        // about 1.1 deg per iteration
 constexpr double kMaxHeaveStepFraction = 0.01;  // of the hull's length per iteration
 
-// Heave force and pitch moment (about the body origin at (0, 0, heave)) of the steady linear
-// disturbance pressure at speed u on `wetted` (earth-aligned frame).
-absl::StatusOr<Eigen::Vector2d> SteadyForce(const mesh::PanelMesh& wetted, const mesh::Attitude& att,
-                                            double u, const CalmWaterOptions& o) {
+struct Statics {
+  Eigen::Vector2d imbalance;  // heave N, pitch N m about the body origin, without the dynamics
+  Eigen::Matrix2d stiffness;  // d(-imbalance)/d(heave, trim)
+};
+
+absl::StatusOr<Statics> Hydrostatic(const mesh::PanelMesh& wetted, const mesh::Attitude& att,
+                                    const mesh::MassProperties& mass, const CalmWaterOptions& o) {
+  mesh::HydrostaticsOptions ho;
+  ho.water_density_kg_m3 = o.density_kg_m3;
+  ho.gravity_m_s2 = o.gravity_m_s2;
+  mesh::MassProperties me = mass;
+  me.centre_of_gravity_m = mesh::BodyToEarth(att, mass.centre_of_gravity_m);
+  absl::StatusOr<mesh::Hydrostatics> h = mesh::ComputeHydrostatics(wetted, ho, me);
+  if (!h.ok()) return h.status();
+  const double rg = o.density_kg_m3 * o.gravity_m_s2;
+  const double buoyancy = rg * h->volume_m3, weight = mass.mass_kg * o.gravity_m_s2;
+  const Eigen::Vector3d b = h->centre_of_buoyancy_m;
+  const Eigen::Vector3d g = me.centre_of_gravity_m;
+  Statics s;
+  s.imbalance(0) = buoyancy - weight;
+  s.imbalance(1) = -b.x() * buoyancy + g.x() * weight;  // about (0, 0, heave): z arms carry no F_x
+  s.stiffness << h->restoring(2, 2), h->restoring(2, 4), h->restoring(4, 2), h->restoring(4, 4);
+  return s;
+}
+
+// The relaxation of the Newton step, from the full steps scaled by the tolerances (heave,
+// trim), by the signs of successive steps (as resilient propagation does): the hydrostatic
+// stiffness ignores how the steady force changes with the attitude, so the full step can
+// overshoot and oscillate (the PHF with the transom model at 25 kn: dF/dheave about -2.7 MN/m
+// on top of the hydrostatic one, each full step overshooting by 0.8 of the last,
+// +103/-92/+78/-64 kN over four iterations) or, once relaxed, creep while the steady force's
+// noise makes the step's size jump (the PHF at 50 kn: the trim moved 0.003-0.008 deg per
+// iteration at 1/16 for 15 iterations, the pitch imbalance between 0.6 and 1.8 MN m but of
+// one sign). The factor halves (down to 1/16) when the step reverses while still more than
+// 0.3 of the last, or more than doubles; it doubles (up to 1) when the step has kept its
+// direction over the last three iterations.
+class StepRelaxation {
+ public:
+  void Update(const Eigen::Vector2d& scaled) {
+    const double size = scaled.cwiseAbs().sum(), previous_size = previous_.cwiseAbs().sum();
+    if (count_++ > 0) {
+      const double along = scaled.dot(previous_);
+      if ((along < 0.0 && size > 0.3 * previous_size) || size > 2.0 * previous_size) {
+        factor_ = std::max(factor_ * 0.5, 1.0 / 16.0);
+        kept_ = 0;
+      } else if (along > 0.0) {
+        if (++kept_ >= 2) {
+          factor_ = std::min(factor_ * 2.0, 1.0);
+          kept_ = 0;
+        }
+      } else {
+        kept_ = 0;
+      }
+    }
+    previous_ = scaled;
+  }
+  double factor() const { return factor_; }
+
+ private:
+  double factor_ = 1.0;
+  Eigen::Vector2d previous_ = Eigen::Vector2d::Zero();
+  int kept_ = 0;  // consecutive steps that kept the direction of the one before
+  int count_ = 0;
+};
+
+// Newton iteration on (heave, trim) with the hydrostatic stiffness; dynamic = false for rest.
+absl::Status Iterate(const mesh::PanelMesh& surface, const mesh::MassProperties& mass, double u,
+                     const CalmWaterOptions& o, double heave_tol, mesh::Attitude* att,
+                     std::vector<CalmWaterIteration>* log, const CalmWaterProgress& progress,
+                     bool* converged, Eigen::Vector2d* last_change, bool* settled,
+                     Eigen::Vector2d* residual) {
+  *converged = false;
+  *settled = false;
+  int still = 0;  // consecutive applied steps within the tolerances at relaxation <= 1/8
+  std::array<Eigen::Vector2d, 3> recent{};  // the last three full steps over the tolerances
+  *last_change = Eigen::Vector2d::Zero();
+  const double length_m = surface.LengthX();
+  StepRelaxation relaxation;
+  for (int it = 0; it < o.max_iterations; ++it) {
+    absl::StatusOr<mesh::PanelMesh> wetted = mesh::ClipAtWaterplane(surface, *att);
+    if (!wetted.ok()) return wetted.status();
+    absl::StatusOr<Statics> st = Hydrostatic(*wetted, *att, mass, o);
+    if (!st.ok()) return st.status();
+    // With the transom model the flow is solved on a hydrodynamic mesh (CalmWaterOptions::
+    // transom_waterline_snap); the hydrostatics above keep the exact clip.
+    std::optional<mesh::PanelMesh> hydrodynamic;
+    if (u != 0.0 && o.transom_model && mesh::DescribeTransom(*wetted).has_transom()) {
+      mesh::ClipOptions snapped;
+      snapped.waterline_snap_fraction = o.transom_waterline_snap;
+      absl::StatusOr<mesh::PanelMesh> h = mesh::ClipAtWaterplane(surface, *att, snapped);
+      if (!h.ok()) return h.status();
+      hydrodynamic = std::move(*h);
+    }
+    absl::StatusOr<Eigen::Vector2d> dyn = CalmWaterSteadyForce(hydrodynamic ? *hydrodynamic : *wetted, *att, u, o);
+    if (!dyn.ok()) return dyn.status();
+    CalmWaterIteration rec;
+    rec.attitude = *att;
+    rec.steady_force = *dyn;
+    rec.imbalance = st->imbalance + *dyn;
+    if (log != nullptr) log->push_back(rec);
+    if (progress) progress(it, rec);
+    const Eigen::Vector2d step = st->stiffness.partialPivLu().solve(rec.imbalance);
+    if (!step.allFinite()) {
+      return absl::FailedPreconditionError(absl::StrFormat(
+          "calm water at U = %g m/s: singular hydrostatic stiffness at heave %g m, trim %g rad", u,
+          att->heave_m, att->trim_rad));
+    }
+    *residual = step;
+    if (std::abs(step(0)) < heave_tol && std::abs(step(1)) < o.trim_tolerance_rad) {
+      att->heave_m += step(0);
+      att->trim_rad += step(1);
+      *converged = true;
+      return absl::OkStatus();
+    }
+    const Eigen::Vector2d scaled(step(0) / heave_tol, step(1) / o.trim_tolerance_rad);
+    relaxation.Update(scaled);
+    Eigen::Vector2d applied = relaxation.factor() * step;
+    const double scale = std::max({1.0, std::abs(applied(0)) / (kMaxHeaveStepFraction * length_m),
+                                   std::abs(applied(1)) / kMaxTrimStepRad});
+    applied /= scale;
+    *last_change = applied;
+    att->heave_m += applied(0);
+    att->trim_rad += applied(1);
+    recent[static_cast<std::size_t>(it % 3)] = scaled;
+    // Per component: noise, not a drift, when its last three full steps are within the
+    // tolerance or do not all point the same way (a slow drift keeps its sign).
+    auto within = [&](int c) {
+      bool all = it >= 2;
+      for (const Eigen::Vector2d& r : recent) all = all && std::abs(r(c)) < 1.0;
+      return all;
+    };
+    auto noise_only = [&](int c) {
+      bool positive = true, negative = true;
+      for (const Eigen::Vector2d& r : recent) {
+        positive = positive && r(c) > 0.0;
+        negative = negative && r(c) < 0.0;
+      }
+      return within(c) || !(positive || negative);
+    };
+    const bool small = std::abs(applied(0)) < heave_tol && std::abs(applied(1)) < o.trim_tolerance_rad;
+    still = small && relaxation.factor() <= 0.125 ? still + 1 : 0;
+    if (still >= 3 && noise_only(0) && noise_only(1)) {
+      *converged = true;
+      *settled = true;
+      return absl::OkStatus();
+    }
+  }
+  return absl::OkStatus();
+}
+
+}  // namespace
+
+absl::StatusOr<Eigen::Vector2d> CalmWaterSteadyForce(const mesh::PanelMesh& wetted,
+                                                     const mesh::Attitude& att, double u,
+                                                     const CalmWaterOptions& o) {
   if (u == 0.0) return Eigen::Vector2d::Zero();
   if (o.transom_model && mesh::DescribeTransom(wetted).has_transom()) {
     TransomSteadyOptions to;
@@ -57,128 +208,6 @@ absl::StatusOr<Eigen::Vector2d> SteadyForce(const mesh::PanelMesh& wetted, const
   const Eigen::VectorXd pressure = -o.density_kg_m3 * u * (-u * vx_sigma + memory);  // Pa
   return HeaveForceAndPitchMoment(wetted, pressure, att.heave_m);
 }
-
-struct Statics {
-  Eigen::Vector2d imbalance;  // heave N, pitch N m about the body origin, without the dynamics
-  Eigen::Matrix2d stiffness;  // d(-imbalance)/d(heave, trim)
-};
-
-absl::StatusOr<Statics> Hydrostatic(const mesh::PanelMesh& wetted, const mesh::Attitude& att,
-                                    const mesh::MassProperties& mass, const CalmWaterOptions& o) {
-  mesh::HydrostaticsOptions ho;
-  ho.water_density_kg_m3 = o.density_kg_m3;
-  ho.gravity_m_s2 = o.gravity_m_s2;
-  mesh::MassProperties me = mass;
-  me.centre_of_gravity_m = mesh::BodyToEarth(att, mass.centre_of_gravity_m);
-  absl::StatusOr<mesh::Hydrostatics> h = mesh::ComputeHydrostatics(wetted, ho, me);
-  if (!h.ok()) return h.status();
-  const double rg = o.density_kg_m3 * o.gravity_m_s2;
-  const double buoyancy = rg * h->volume_m3, weight = mass.mass_kg * o.gravity_m_s2;
-  const Eigen::Vector3d b = h->centre_of_buoyancy_m;
-  const Eigen::Vector3d g = me.centre_of_gravity_m;
-  Statics s;
-  s.imbalance(0) = buoyancy - weight;
-  s.imbalance(1) = -b.x() * buoyancy + g.x() * weight;  // about (0, 0, heave): z arms carry no F_x
-  s.stiffness << h->restoring(2, 2), h->restoring(2, 4), h->restoring(4, 2), h->restoring(4, 4);
-  return s;
-}
-
-// Newton iteration on (heave, trim) with the hydrostatic stiffness; dynamic = false for rest.
-absl::Status Iterate(const mesh::PanelMesh& surface, const mesh::MassProperties& mass, double u,
-                     const CalmWaterOptions& o, double heave_tol, mesh::Attitude* att,
-                     std::vector<CalmWaterIteration>* log, const CalmWaterProgress& progress,
-                     bool* converged, Eigen::Vector2d* last_change, bool* settled,
-                     Eigen::Vector2d* residual) {
-  *converged = false;
-  *settled = false;
-  int still = 0;  // consecutive applied steps within the tolerances at relaxation <= 1/8
-  std::array<Eigen::Vector2d, 3> recent{};  // the last three full steps over the tolerances
-  *last_change = Eigen::Vector2d::Zero();
-  const double length_m = surface.LengthX();
-  double relaxation = 1.0, previous_size = 0.0;
-  Eigen::Vector2d previous_scaled = Eigen::Vector2d::Zero();
-  for (int it = 0; it < o.max_iterations; ++it) {
-    absl::StatusOr<mesh::PanelMesh> wetted = mesh::ClipAtWaterplane(surface, *att);
-    if (!wetted.ok()) return wetted.status();
-    absl::StatusOr<Statics> st = Hydrostatic(*wetted, *att, mass, o);
-    if (!st.ok()) return st.status();
-    // With the transom model the flow is solved on a hydrodynamic mesh (CalmWaterOptions::
-    // transom_waterline_snap); the hydrostatics above keep the exact clip.
-    std::optional<mesh::PanelMesh> hydrodynamic;
-    if (u != 0.0 && o.transom_model && mesh::DescribeTransom(*wetted).has_transom()) {
-      mesh::ClipOptions snapped;
-      snapped.waterline_snap_fraction = o.transom_waterline_snap;
-      absl::StatusOr<mesh::PanelMesh> h = mesh::ClipAtWaterplane(surface, *att, snapped);
-      if (!h.ok()) return h.status();
-      hydrodynamic = std::move(*h);
-    }
-    absl::StatusOr<Eigen::Vector2d> dyn = SteadyForce(hydrodynamic ? *hydrodynamic : *wetted, *att, u, o);
-    if (!dyn.ok()) return dyn.status();
-    CalmWaterIteration rec;
-    rec.attitude = *att;
-    rec.steady_force = *dyn;
-    rec.imbalance = st->imbalance + *dyn;
-    if (log != nullptr) log->push_back(rec);
-    if (progress) progress(it, rec);
-    const Eigen::Vector2d step = st->stiffness.partialPivLu().solve(rec.imbalance);
-    if (!step.allFinite()) {
-      return absl::FailedPreconditionError(absl::StrFormat(
-          "calm water at U = %g m/s: singular hydrostatic stiffness at heave %g m, trim %g rad", u,
-          att->heave_m, att->trim_rad));
-    }
-    *residual = step;
-    if (std::abs(step(0)) < heave_tol && std::abs(step(1)) < o.trim_tolerance_rad) {
-      att->heave_m += step(0);
-      att->trim_rad += step(1);
-      *converged = true;
-      return absl::OkStatus();
-    }
-    // The hydrostatic stiffness ignores how the steady force changes with the attitude, so the
-    // full step can overshoot and oscillate (the PHF at speed): halve the relaxation whenever
-    // the step (scaled by the tolerances) grows, and cap each step at kMaxTrimStepRad and
-    // kMaxHeaveStepFraction of the hull's length.
-    // Also halve it when the step reverses and is still more than 0.3 of the last (a slowly
-    // decaying oscillation; scaled by the tolerances): the steady force then
-    // stiffens the balance beyond the hydrostatic stiffness (the PHF with the transom model at
-    // 25 kn: dF/dheave about -2.7 MN/m on top of the hydrostatic one, each full step
-    // overshooting by 0.8 of the last, +103/-92/+78/-64 kN over four iterations).
-    const double size = std::abs(step(0)) / heave_tol + std::abs(step(1)) / o.trim_tolerance_rad;
-    const Eigen::Vector2d scaled(step(0) / heave_tol, step(1) / o.trim_tolerance_rad);
-    const bool reversed = it > 0 && scaled.dot(previous_scaled) < 0.0 && size > 0.3 * previous_size;
-    if (it > 0 && (size > previous_size || reversed)) relaxation = std::max(relaxation * 0.5, 1.0 / 16.0);
-    previous_size = size;
-    previous_scaled = scaled;
-    Eigen::Vector2d applied = relaxation * step;
-    const double scale = std::max({1.0, std::abs(applied(0)) / (kMaxHeaveStepFraction * length_m),
-                                   std::abs(applied(1)) / kMaxTrimStepRad});
-    applied /= scale;
-    *last_change = applied;
-    att->heave_m += applied(0);
-    att->trim_rad += applied(1);
-    const bool small = std::abs(applied(0)) < heave_tol && std::abs(applied(1)) < o.trim_tolerance_rad;
-    still = relaxation <= 0.125 && small ? still + 1 : 0;
-    recent[static_cast<std::size_t>(it % 3)] = scaled;
-    // Noise, not a drift: per component, the last three full steps are within the tolerance or
-    // do not all point the same way (a slow drift keeps its sign and is not settled).
-    auto noise_only = [&](int c) {
-      bool within = true, positive = true, negative = true;
-      for (const Eigen::Vector2d& r : recent) {
-        within = within && std::abs(r(c)) < 1.0;
-        positive = positive && r(c) > 0.0;
-        negative = negative && r(c) < 0.0;
-      }
-      return within || !(positive || negative);
-    };
-    if (still >= 3 && noise_only(0) && noise_only(1)) {
-      *converged = true;
-      *settled = true;
-      return absl::OkStatus();
-    }
-  }
-  return absl::OkStatus();
-}
-
-}  // namespace
 
 absl::Status CalmWaterOptions::Validate() const {
   if (!(time_step_s > 0.0 && time_step_s <= 100.0)) {

@@ -4,9 +4,10 @@
 // tables, compute the steady disturbance of the uniform stream and its pressure force, and move
 // the hull to where that force, the hydrostatic force and the weight balance in heave and pitch;
 // repeat with the new wetted mesh until the change is below a tolerance. The Newton step uses the
-// hydrostatic stiffness only, so it is relaxed (halved whenever the step grows, or reverses
-// while still more than 0.3 of the last) and capped
-// (1.1 deg of trim and 1% of the hull's length of heave per iteration).
+// hydrostatic stiffness only, so it is relaxed by the signs of successive steps: the factor
+// halves (down to 1/16) when the step reverses while still more than 0.3 of the last or more
+// than doubles, and doubles back (up to 1) when the step has kept its direction over three
+// iterations; each step is capped (1.1 deg of trim and 1% of the hull's length of heave).
 //
 // With CalmWaterOptions::transom_model and a transom, see that option. Otherwise:
 // the steady disturbance is the large-time step response of the surge velocity problem (body
@@ -86,6 +87,15 @@ struct CalmWaterResult {
   std::vector<CalmWaterIteration> iterations;
   double seconds = 0.0;
 };
+
+// The steady dynamic heave force (N, up) and pitch moment (N m, positive bow down, about the
+// body origin at (0, 0, heave)) on `wetted` (the wetted hull at `attitude`, earth-aligned) at
+// speed u (m/s, >= 0; 0 gives zero): the source route's linear pressure above or, with
+// options.transom_model and a transom on `wetted`, the dry-transom solver's
+// (transom_steady_flow.h). One evaluation of the iteration; errors of the table builds.
+absl::StatusOr<Eigen::Vector2d> CalmWaterSteadyForce(const mesh::PanelMesh& wetted,
+                                                     const mesh::Attitude& attitude, double u,
+                                                     const CalmWaterOptions& options);
 
 using CalmWaterProgress = std::function<void(int iteration, const CalmWaterIteration&)>;
 

@@ -47,6 +47,8 @@ class TransomHydrodynamics {
   const lifting::TransomLiftingSurface& lifting_body() const { return body_; }
   // A fresh stepper at rest (a copy of the prototype).
   lifting::UnsteadyLiftingStepper Stepper() const { return *stepper_; }
+  // The prototype itself, for its const solves (SolveSteady, SolveHarmonic).
+  const lifting::UnsteadyLiftingStepper& stepper() const { return *stepper_; }
   // The modes the transom flow gives: surge, heave, pitch (the symmetric class of a half mesh;
   // on a full mesh too, since the edge's line term is derived for heave and pitch only).
   const std::vector<int>& modes() const { return modes_; }

@@ -4,11 +4,12 @@
 
 #include "absl/strings/str_format.h"
 #include "core/bem/hydrodynamic_coefficients.h"
-#include "core/bem/memory_table.h"
+#include "core/bem/influence_tables.h"
 #include "core/lifting/lifting_pressure.h"
 #include "core/lifting/surface_gradient.h"
 #include "core/lifting/transom_lifting_surface.h"
 #include "core/lifting/unsteady_lifting.h"
+#include "core/motion/transom_hydrodynamics.h"
 
 namespace seaway::motion {
 
@@ -19,39 +20,26 @@ absl::StatusOr<TransomSteadyFlow> SolveTransomSteadyFlow(const mesh::PanelMesh& 
     return absl::InvalidArgumentError(
         absl::StrFormat("transom steady flow: speed %g m/s: must be in (0, 100]", u));
   }
-  absl::StatusOr<lifting::TransomLiftingSurface> tl = lifting::MakeTransomOrWholeBody(wetted);
-  if (!tl.ok()) return tl.status();
-  const lifting::LiftingSurface& surface = tl->surface;
-  bem::MemoryTableOptions mo;
-  mo.speed_m_s = u;
-  mo.time_step_s = o.time_step_s;
-  mo.lags = o.memory_steps;
-  mo.gravity_m_s2 = o.gravity_m_s2;
-  mo.time_derivatives = false;
-  mo.threads = o.threads;
-  bem::MemoryTables doublets;  // the potential kinds, from the same panel integrals
-  absl::StatusOr<bem::MemoryTables> sources = bem::BuildMemoryTables(surface.body, mo, {}, &doublets);
-  if (!sources.ok()) return sources.status();
-  const bem::MemoryTableView source_view = sources->view(), doublet_view = doublets.view();
-  lifting::UnsteadyLiftingOptions lo;
-  lo.speed_m_s = u;
-  lo.time_step_s = o.time_step_s;
-  lo.wake_rows = o.memory_steps;
-  lo.source_memory = &source_view;
-  lo.doublet_memory = &doublet_view;
-  lo.gravity_m_s2 = o.gravity_m_s2;
-  lo.threads = o.threads;
-  absl::StatusOr<lifting::UnsteadyLiftingStepper> stepper =
-      lifting::UnsteadyLiftingStepper::Create(surface, lo);
-  if (!stepper.ok()) return stepper.status();
+  bem::InfluenceTableOptions to;
+  to.speed_m_s = u;
+  to.time_step_s = o.time_step_s;
+  to.lags = o.memory_steps;
+  to.gravity_m_s2 = o.gravity_m_s2;
+  to.water_density_kg_m3 = o.density_kg_m3;
+  to.threads = o.threads;
+  absl::StatusOr<std::shared_ptr<const TransomHydrodynamics>> problem =
+      TransomHydrodynamics::Create(wetted, to, /*transom_flow=*/true);
+  if (!problem.ok()) return problem.status();
+  const lifting::TransomLiftingSurface& tl = (*problem)->lifting_body();
+  const lifting::LiftingSurface& surface = tl.surface;
   const int n = surface.body.panel_count();
   Eigen::VectorXd sigma(n);
   for (int j = 0; j < n; ++j) sigma[j] = u * surface.body.geometry()[static_cast<std::size_t>(j)].normal.x();
-  absl::StatusOr<Eigen::VectorXd> x = stepper->SolveSteady(
-      sigma, tl->HydrostaticClosingTerm(u, o.gravity_m_s2), bem::kDefaultTaperFraction);
+  absl::StatusOr<Eigen::VectorXd> x = (*problem)->stepper().SolveSteady(
+      sigma, tl.HydrostaticClosingTerm(u, o.gravity_m_s2), bem::kDefaultTaperFraction);
   if (!x.ok()) return x.status();
   std::vector<double> last_row_pressure;  // atmospheric total pressure at the last row
-  for (double z : tl->last_row_z_m) last_row_pressure.push_back(o.density_kg_m3 * o.gravity_m_s2 * z);
+  for (double z : tl.last_row_z_m) last_row_pressure.push_back(o.density_kg_m3 * o.gravity_m_s2 * z);
   const lifting::SurfaceGradient gradient(surface.body);
   TransomSteadyFlow flow;
   flow.pressure_pa = lifting::SteadyDynamicPressure(surface, gradient, x->head(n), sigma, u,

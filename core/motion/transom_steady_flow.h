@@ -43,7 +43,7 @@ Eigen::Vector2d HeaveForceAndPitchMoment(const mesh::PanelMesh& wetted,
 // wetted: the wetted hull at the attitude, with its transom (tags and edge). speed_m_s > 0.
 // A hull without a transom (no tagged face or no edge) is solved whole with no wake: the
 // source-doublet counterpart of the source route's steady disturbance (strips = 0; used to
-// check one against the other, tests/verification/morino_steady_flow_test.cc).
+// check one against the other, tests/verification/morino_source_agreement_test.cc).
 // Errors: those of MakeTransomLiftingSurface (a malformed transom), of the table builds and of
 // the solver.
 absl::StatusOr<TransomSteadyFlow> SolveTransomSteadyFlow(const mesh::PanelMesh& wetted,

@@ -18,6 +18,15 @@
 // on the Wigley (source route: its Rankine velocity; Morino: the surface gradient of mu,
 // core/lifting/surface_gradient.h) agrees within 4 % (measured 3.6 %, -2.632 vs -2.540 N at
 // Fn 0.4); bound 8 % (the surface gradient is first order).
+//
+// With the free surface (the calm-water steady force, motion/calm_water.h CalmWaterSteadyForce
+// against motion/transom_steady_flow.h on the same hull without a transom; classic Wigley L 1.8
+// m, 100 stored panels, Fn 0.4, dt 0.05 s, K 100, fresh water), measured: heave force source
+// -15.80 N, Morino -14.22 N (-10.0 %; 396 panels -16.07 / -14.38 N, -10.5 %); bound 15 %: the
+// source route's two pressure forms (its direct pressure-rate form and the surface gradient of
+// its own potential, -13.59 N) already differ by 14 %, and Morino sits between them. NOT
+// tested, a known weakness (docs/theory.md 9.2): the pitch moment, -2.93 N m against Morino's
+// -0.245 N m, because the Morino solver lacks its waterline line term.
 
 #include <gtest/gtest.h>
 
@@ -31,6 +40,7 @@
 #include "core/lifting/unsteady_lifting.h"
 #include "core/mesh/clip.h"
 #include "core/mesh/parametric/builtin_hull.h"
+#include "core/motion/calm_water.h"
 #include "core/motion/transom_steady_flow.h"
 
 namespace seaway::lifting {
@@ -101,6 +111,31 @@ TEST(MorinoSourceAgreementTest, WigleyRankineHeaveForceAgrees) {
   std::printf("Wigley Fn 0.4, Rankine heave force: source %.4f N, Morino %.4f N (%+.2f%%)\n", fs, fm,
               100.0 * (fm / fs - 1.0));
   EXPECT_LT(std::abs(fm / fs - 1.0), 0.08);
+}
+
+TEST(MorinoSourceAgreementTest, WigleySteadyHeaveForceWithTheFreeSurfaceAgrees) {
+  constexpr double kG = 9.81, kRho = 1000.0;
+  const double u = 0.4 * std::sqrt(kG * 1.8);
+  absl::StatusOr<mesh::BuiltinHull> hull = mesh::MakeBuiltinHull("wigley:model=classic,length=1.8,panels=200");
+  ASSERT_TRUE(hull.ok()) << hull.status();
+  absl::StatusOr<mesh::PanelMesh> wetted = mesh::ClipAtWaterplane(hull->surface, mesh::Attitude{});
+  ASSERT_TRUE(wetted.ok()) << wetted.status();
+  motion::CalmWaterOptions co;
+  co.density_kg_m3 = kRho;
+  co.gravity_m_s2 = kG;
+  absl::StatusOr<Eigen::Vector2d> source = motion::CalmWaterSteadyForce(*wetted, mesh::Attitude{}, u, co);
+  ASSERT_TRUE(source.ok()) << source.status();
+  motion::TransomSteadyOptions to;
+  to.density_kg_m3 = kRho;
+  to.gravity_m_s2 = kG;
+  absl::StatusOr<motion::TransomSteadyFlow> morino = motion::SolveTransomSteadyFlow(*wetted, 0.0, u, to);
+  ASSERT_TRUE(morino.ok()) << morino.status();
+  EXPECT_EQ(morino->strips, 0);
+  std::printf("Wigley Fn 0.4 with the free surface: heave force source %.4f N, Morino %.4f N (%+.2f%%); "
+              "pitch moment source %.4f N m, Morino %.4f N m (not tested)\n",
+              (*source)(0), morino->heave_force_n, 100.0 * (morino->heave_force_n / (*source)(0) - 1.0),
+              (*source)(1), morino->pitch_moment_nm);
+  EXPECT_LT(std::abs(morino->heave_force_n / (*source)(0) - 1.0), 0.15);
 }
 
 }  // namespace
