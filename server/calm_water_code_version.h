@@ -13,6 +13,9 @@ namespace seaway::server {
 //    settled with a remaining trim step 8.5 times the tolerance).
 // 4: the step relaxation doubles back after a slow approach (the PHF at 50 kn crept at 1/16 and
 //    did not converge in 20 iterations).
-inline constexpr int kCalmWaterCodeVersion = 4;
+// 5: the source-doublet steady flow (transom hulls) carries its waterline line term
+//    (lifting/morino_waterline_term.h), and a steady force above 3 times the weight stops the
+//    iteration at once.
+inline constexpr int kCalmWaterCodeVersion = 5;
 
 }  // namespace seaway::server

@@ -292,8 +292,20 @@ Eigen::VectorXd UnsteadyLiftingStepper::ClosingConstant(const Eigen::VectorXd& s
   return constant;
 }
 
+std::vector<double> SteadyLagWeights(int lags, double time_step_s, double taper_fraction) {
+  std::vector<double> c(static_cast<std::size_t>(std::max(lags, 0)) + 1, 1.0);
+  c[0] = 0.0;
+  const double t_end = lags * time_step_s, t0 = (1.0 - taper_fraction) * t_end;
+  for (int m = 1; m <= lags; ++m) {
+    const double t = m * time_step_s;
+    if (t > t0) c[static_cast<std::size_t>(m)] = 0.5 * (1.0 + std::cos(3.14159265358979323846 * (t - t0) / (t_end - t0)));
+  }
+  return c;
+}
+
 absl::StatusOr<Eigen::VectorXd> UnsteadyLiftingStepper::SolveSteady(
-    const Eigen::VectorXd& sigma, const Eigen::VectorXd& extra, double taper_fraction) const {
+    const Eigen::VectorXd& sigma, const Eigen::VectorXd& extra, double taper_fraction,
+    const Eigen::MatrixXd* body_matrix_addition, const Eigen::VectorXd* body_rhs_addition) const {
   if (absl::Status s = CheckStepInput(sigma, extra); !s.ok()) return s;
   if (!(taper_fraction >= 0.0 && taper_fraction < 1.0)) {
     return absl::InvalidArgumentError(absl::StrFormat(
@@ -316,13 +328,24 @@ absl::StatusOr<Eigen::VectorXd> UnsteadyLiftingStepper::SolveSteady(
   Eigen::VectorXd rhs = Eigen::VectorXd::Zero(n_body_ + n_strips_);
   Eigen::MatrixXd source = source_rankine_;
   if (doublet_memory_ != nullptr) {
-    const double t_end = lags_ * dt_, t0 = (1.0 - taper_fraction) * t_end;
-    AddMemorySums(*doublet_memory_, *source_memory_, n_body_, lags_, dt_, [&](int m) {
-      const double t = m * dt_;
-      return t <= t0 ? 1.0 : 0.5 * (1.0 + std::cos(3.14159265358979323846 * (t - t0) / (t_end - t0)));
-    }, a, source);
+    const std::vector<double> c = SteadyLagWeights(lags_, dt_, taper_fraction);
+    AddMemorySums(*doublet_memory_, *source_memory_, n_body_, lags_, dt_,
+                  [&](int m) { return c[static_cast<std::size_t>(m)]; }, a, source);
+  }
+  if (body_matrix_addition != nullptr &&
+      (body_matrix_addition->rows() != n_body_ || body_matrix_addition->cols() != n_body_)) {
+    return absl::InvalidArgumentError(absl::StrFormat(
+        "unsteady lifting: body_matrix_addition is %d x %d, the body has %d panels",
+        static_cast<int>(body_matrix_addition->rows()), static_cast<int>(body_matrix_addition->cols()), n_body_));
+  }
+  if (body_rhs_addition != nullptr && body_rhs_addition->size() != n_body_) {
+    return absl::InvalidArgumentError(absl::StrFormat(
+        "unsteady lifting: body_rhs_addition has %d values, the body has %d panels",
+        static_cast<int>(body_rhs_addition->size()), n_body_));
   }
   rhs.head(n_body_) = -source * sigma;
+  if (body_matrix_addition != nullptr) a.topLeftCorner(n_body_, n_body_) += *body_matrix_addition;
+  if (body_rhs_addition != nullptr) rhs.head(n_body_) -= *body_rhs_addition;
   rhs.tail(n_strips_) = -ClosingConstant(sigma, extra);
   Eigen::PartialPivLU<Eigen::MatrixXd> lu(a);
   if (!(lu.rcond() > 1e-14)) {

@@ -41,8 +41,9 @@
 // Symmetry: with about_y0 only the symmetric class (the mirror half carries the same sigma, mu
 // and wake strengths) is solved.
 //
-// Not yet included (docs/theory.md 9.2): the waterline line terms of the sources and doublets at
-// forward speed (section 4 of docs/theory.md derives the source one for the Neumann solver).
+// The forward-speed waterline line term of the formulation is not in the stepper: the steady
+// state can take it (morino_waterline_term.h, through SolveSteady's additions); the march and
+// the harmonic solve have none (docs/theory.md 9.2).
 //
 // Units: sigma in m/s; mu, w in m^2/s; extra_k in m/s; t in s. Frame as lifting_surface.h.
 
@@ -59,6 +60,10 @@
 #include "core/lifting/trailing_edge_condition.h"
 
 namespace seaway::lifting {
+
+// SolveSteady's lag weights c_m, m = 0..lags (c_0 = 0 unused): 1, or over the last
+// taper_fraction of the lags the raised cosine of bem::ResponseTransform.
+std::vector<double> SteadyLagWeights(int lags, double time_step_s, double taper_fraction);
 
 struct UnsteadyLiftingOptions {
   double speed_m_s = 1.0;     // U, (0, 100] m/s; the stream relative to the body is -U x
@@ -100,10 +105,15 @@ class UnsteadyLiftingStepper {
   // taper_fraction > 0 the raised cosine of bem::ResponseTransform over the last
   // taper_fraction of the lags (the forward-speed kernel's 1/t tail oscillates; the source
   // route's steady force averages it the same way). Returns mu (N values) then w (n values).
+  // body_matrix_addition (N x N, added to the body rows' mu columns) and body_rhs_addition (N,
+  // subtracted from the body rows' right-hand side), when given: terms outside the stepper that
+  // use the same lag weights (SteadyLagWeights), e.g. MorinoWaterlineTerm's.
   // InvalidArgument for wrong sizes, non-finite values or taper_fraction outside [0, 1).
   absl::StatusOr<Eigen::VectorXd> SolveSteady(const Eigen::VectorXd& sigma,
                                               const Eigen::VectorXd& extra,
-                                              double taper_fraction = 0.0) const;
+                                              double taper_fraction = 0.0,
+                                              const Eigen::MatrixXd* body_matrix_addition = nullptr,
+                                              const Eigen::VectorXd* body_rhs_addition = nullptr) const;
 
   // The periodic steady state of the march under harmonic sigma and extra,
   // sigma^n = Re{S exp(i w t_n)}, extra^n = Re{E exp(i w t_n)} (w = omega_e, rad/s, any sign),

@@ -22,6 +22,13 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kMaxTrimStepRad = 0.02;        // about 1.1 deg per iteration
 constexpr double kMaxHeaveStepFraction = 0.01;  // of the hull's length per iteration
+constexpr double kMaxSteadyForceOverWeight = 3.0;  // |dynamic heave force| / weight
+
+// Whether the steady flow at u on `wetted` is the source-doublet one (transom_steady_flow.h).
+bool UsesSourceDoublet(const mesh::PanelMesh& wetted, double u, const CalmWaterOptions& o) {
+  if (u == 0.0) return false;
+  return o.source_doublet_for_every_hull || (o.transom_model && mesh::DescribeTransom(wetted).has_transom());
+}
 
 struct Statics {
   Eigen::Vector2d imbalance;  // heave N, pitch N m about the body origin, without the dynamics
@@ -56,9 +63,12 @@ absl::StatusOr<Statics> Hydrostatic(const mesh::PanelMesh& wetted, const mesh::A
 // +103/-92/+78/-64 kN over four iterations) or, once relaxed, creep while the steady force's
 // noise makes the step's size jump (the PHF at 50 kn: the trim moved 0.003-0.008 deg per
 // iteration at 1/16 for 15 iterations, the pitch imbalance between 0.6 and 1.8 MN m but of
-// one sign). The factor halves (down to 1/16) when the step reverses while still more than
-// 0.3 of the last, or more than doubles; it doubles (up to 1) when the step has kept its
-// direction over the last three iterations.
+// one sign). The factor halves (down to 1/64) when the step reverses while still more than 0.3
+// of the last, or more than doubles; it doubles (up to 1) when the step has kept its direction
+// over the last three iterations. The floor is low so that where the steady force jumps
+// between attitudes a few tolerances apart (the PHF's pitch moment with the waterline term at
+// 35 kn: 5.5 MN m between trims 0.023 deg apart) the applied step still comes within the
+// tolerances and the settled stop can say so.
 class StepRelaxation {
  public:
   void Update(const Eigen::Vector2d& scaled) {
@@ -66,7 +76,7 @@ class StepRelaxation {
     if (count_++ > 0) {
       const double along = scaled.dot(previous_);
       if ((along < 0.0 && size > 0.3 * previous_size) || size > 2.0 * previous_size) {
-        factor_ = std::max(factor_ * 0.5, 1.0 / 16.0);
+        factor_ = std::max(factor_ * 0.5, 1.0 / 64.0);
         kept_ = 0;
       } else if (along > 0.0) {
         if (++kept_ >= 2) {
@@ -109,7 +119,7 @@ absl::Status Iterate(const mesh::PanelMesh& surface, const mesh::MassProperties&
     // With the transom model the flow is solved on a hydrodynamic mesh (CalmWaterOptions::
     // transom_waterline_snap); the hydrostatics above keep the exact clip.
     std::optional<mesh::PanelMesh> hydrodynamic;
-    if (u != 0.0 && o.transom_model && mesh::DescribeTransom(*wetted).has_transom()) {
+    if (UsesSourceDoublet(*wetted, u, o)) {
       mesh::ClipOptions snapped;
       snapped.waterline_snap_fraction = o.transom_waterline_snap;
       absl::StatusOr<mesh::PanelMesh> h = mesh::ClipAtWaterplane(surface, *att, snapped);
@@ -124,6 +134,18 @@ absl::Status Iterate(const mesh::PanelMesh& surface, const mesh::MassProperties&
     rec.imbalance = st->imbalance + *dyn;
     if (log != nullptr) log->push_back(rec);
     if (progress) progress(it, rec);
+    // A steady force of several times the weight is outside the linear steady flow's range (the
+    // PHF at 50 kn with the waterline term: 30 MN, 5.8 times the weight, at 2 deg of trim):
+    // say so now rather than after max_iterations.
+    const double weight = mass.mass_kg * o.gravity_m_s2;
+    if (std::abs((*dyn)(0)) > kMaxSteadyForceOverWeight * weight) {
+      return absl::FailedPreconditionError(absl::StrFormat(
+          "calm water at U = %g m/s: the steady dynamic heave force %.4g N is %.3g times the weight "
+          "at heave %g m, trim %g deg (iteration %d): outside the linear steady flow's range (limit "
+          "%g times the weight); the attitude cannot be computed at this speed",
+          u, (*dyn)(0), std::abs((*dyn)(0)) / weight, att->heave_m, att->trim_rad * 180.0 / kPi, it + 1,
+          kMaxSteadyForceOverWeight));
+    }
     const Eigen::Vector2d step = st->stiffness.partialPivLu().solve(rec.imbalance);
     if (!step.allFinite()) {
       return absl::FailedPreconditionError(absl::StrFormat(
@@ -179,13 +201,14 @@ absl::StatusOr<Eigen::Vector2d> CalmWaterSteadyForce(const mesh::PanelMesh& wett
                                                      const mesh::Attitude& att, double u,
                                                      const CalmWaterOptions& o) {
   if (u == 0.0) return Eigen::Vector2d::Zero();
-  if (o.transom_model && mesh::DescribeTransom(wetted).has_transom()) {
+  if (UsesSourceDoublet(wetted, u, o)) {
     TransomSteadyOptions to;
     to.time_step_s = o.time_step_s;
     to.memory_steps = o.memory_steps;
     to.gravity_m_s2 = o.gravity_m_s2;
     to.density_kg_m3 = o.density_kg_m3;
     to.threads = o.threads;
+    to.waterline_term = o.transom_waterline_term;
     absl::StatusOr<TransomSteadyFlow> flow = SolveTransomSteadyFlow(wetted, att.heave_m, u, to);
     if (!flow.ok()) return flow.status();
     return Eigen::Vector2d(flow->heave_force_n, flow->pitch_moment_nm);

@@ -5,11 +5,12 @@
 // the hull to where that force, the hydrostatic force and the weight balance in heave and pitch;
 // repeat with the new wetted mesh until the change is below a tolerance. The Newton step uses the
 // hydrostatic stiffness only, so it is relaxed by the signs of successive steps: the factor
-// halves (down to 1/16) when the step reverses while still more than 0.3 of the last or more
+// halves (down to 1/64) when the step reverses while still more than 0.3 of the last or more
 // than doubles, and doubles back (up to 1) when the step has kept its direction over three
 // iterations; each step is capped (1.1 deg of trim and 1% of the hull's length of heave).
 //
-// With CalmWaterOptions::transom_model and a transom, see that option. Otherwise:
+// With CalmWaterOptions::transom_model and a transom (or source_doublet_for_every_hull), see
+// those options. Otherwise:
 // the steady disturbance is the large-time step response of the surge velocity problem (body
 // condition d phi/dn = U n_1 from t = 0, bem/radiation_impulse.h): the linear pressure
 //   p_i = -rho (d/dt - U d/dx) phi_i = -rho U [ -U (V sigma_inf)_i + int_0^T taper b_i dt ]
@@ -58,6 +59,12 @@ struct CalmWaterOptions {
   // jumped by 900 kN between clips 1 cm apart; with 0.3 it changed smoothly, -442 to -458 kN).
   // In [1e-6, 0.4].
   double transom_waterline_snap = 0.3;
+  // The source-doublet steady flow's waterline line term (TransomSteadyOptions::waterline_term).
+  bool transom_waterline_term = true;
+  // Studies and tests: hulls WITHOUT a transom also take the source-doublet steady flow (the
+  // whole wetted hull, no wake, on the hydrodynamic mesh) instead of the source route, so the
+  // two can be compared (tests/verification/wigley_calm_water_test.cc).
+  bool source_doublet_for_every_hull = false;
   absl::Status Validate() const;
 };
 
@@ -91,7 +98,8 @@ struct CalmWaterResult {
 // The steady dynamic heave force (N, up) and pitch moment (N m, positive bow down, about the
 // body origin at (0, 0, heave)) on `wetted` (the wetted hull at `attitude`, earth-aligned) at
 // speed u (m/s, >= 0; 0 gives zero): the source route's linear pressure above or, with
-// options.transom_model and a transom on `wetted`, the dry-transom solver's
+// options.transom_model and a transom on `wetted` (or options.source_doublet_for_every_hull),
+// the source-doublet solver's
 // (transom_steady_flow.h). One evaluation of the iteration; errors of the table builds.
 absl::StatusOr<Eigen::Vector2d> CalmWaterSteadyForce(const mesh::PanelMesh& wetted,
                                                      const mesh::Attitude& attitude, double u,
@@ -103,7 +111,8 @@ using CalmWaterProgress = std::function<void(int iteration, const CalmWaterItera
 // hull's mass and centre of gravity (radii of gyration unused). InvalidArgument for bad
 // options or speed (finite, in [0, 100] m/s); the clip, table and radiation errors otherwise;
 // FailedPrecondition when the iteration does not converge within max_iterations (the last
-// attitude and its imbalance named).
+// attitude and its imbalance named), and as soon as the steady dynamic heave force exceeds 3
+// times the weight (outside the linear steady flow's range; the force and attitude named).
 absl::StatusOr<CalmWaterResult> SolveCalmWaterAttitude(const mesh::PanelMesh& surface,
                                                        const mesh::MassProperties& mass,
                                                        double speed_m_s,

@@ -39,7 +39,6 @@ absl::StatusOr<bem::RadiationImpulseResponse> ComputeTransomRadiationImpulse(
         source_route.steps, source_route.time_step_s, steps, dt));
   }
   const lifting::LiftingSurface& surface = flow.lifting_body().surface;
-  const int n = surface.body.panel_count();
   const Eigen::MatrixXd& normals = flow.normals();
   const Eigen::MatrixXd& weights = flow.weights();
   const Eigen::MatrixXd& line = flow.line();

@@ -6,6 +6,7 @@
 #include "core/bem/hydrodynamic_coefficients.h"
 #include "core/bem/influence_tables.h"
 #include "core/lifting/lifting_pressure.h"
+#include "core/lifting/morino_waterline_term.h"
 #include "core/lifting/surface_gradient.h"
 #include "core/lifting/transom_lifting_surface.h"
 #include "core/lifting/unsteady_lifting.h"
@@ -35,8 +36,26 @@ absl::StatusOr<TransomSteadyFlow> SolveTransomSteadyFlow(const mesh::PanelMesh& 
   const int n = surface.body.panel_count();
   Eigen::VectorXd sigma(n);
   for (int j = 0; j < n; ++j) sigma[j] = u * surface.body.geometry()[static_cast<std::size_t>(j)].normal.x();
+  Eigen::MatrixXd line_matrix;
+  Eigen::VectorXd line_sigma;
+  int segments = 0;
+  if (o.waterline_term) {
+    lifting::MorinoWaterlineOptions wo;
+    wo.speed_m_s = u;
+    wo.time_step_s = o.time_step_s;
+    wo.lags = o.memory_steps;
+    wo.gravity_m_s2 = o.gravity_m_s2;
+    wo.threads = o.threads;
+    absl::StatusOr<lifting::MorinoWaterlineTerm> term = lifting::MorinoWaterlineTerm::Build(surface.body, wo);
+    if (!term.ok()) return term.status();
+    const std::vector<double> c = lifting::SteadyLagWeights(o.memory_steps, o.time_step_s, bem::kDefaultTaperFraction);
+    line_matrix = term->SteadyDoubletMatrix(c);
+    line_sigma = term->SteadySourceTerm(c, sigma);
+    segments = term->segments();
+  }
   absl::StatusOr<Eigen::VectorXd> x = (*problem)->stepper().SolveSteady(
-      sigma, tl.HydrostaticClosingTerm(u, o.gravity_m_s2), bem::kDefaultTaperFraction);
+      sigma, tl.HydrostaticClosingTerm(u, o.gravity_m_s2), bem::kDefaultTaperFraction,
+      o.waterline_term ? &line_matrix : nullptr, o.waterline_term ? &line_sigma : nullptr);
   if (!x.ok()) return x.status();
   std::vector<double> last_row_pressure;  // atmospheric total pressure at the last row
   for (double z : tl.last_row_z_m) last_row_pressure.push_back(o.density_kg_m3 * o.gravity_m_s2 * z);
@@ -47,6 +66,7 @@ absl::StatusOr<TransomSteadyFlow> SolveTransomSteadyFlow(const mesh::PanelMesh& 
   flow.wake_strength = x->tail(static_cast<int>(surface.strips.size()));
   flow.body_panels = n;
   flow.strips = static_cast<int>(surface.strips.size());
+  flow.waterline_segments = segments;
   const Eigen::Vector2d f = HeaveForceAndPitchMoment(surface.body, flow.pressure_pa, heave_m);
   flow.heave_force_n = f(0);
   flow.pitch_moment_nm = f(1);

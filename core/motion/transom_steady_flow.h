@@ -3,8 +3,9 @@
 // source-doublet solver of core/lifting/unsteady_lifting.h on the hull without its transom
 // face, the wake shed at the transom edge and atmospheric pressure at the last panel row
 // (core/lifting/transom_lifting_surface.h), in its steady state (one solve; the memory's lag
-// sums tapered as the source route's record, bem::kDefaultTaperFraction), and the linear
-// dynamic pressure rho U dphi/dx integrated over the hull (lifting_pressure.h).
+// sums tapered as the source route's record, bem::kDefaultTaperFraction) with the waterline line
+// term (TransomSteadyOptions::waterline_term), and the linear dynamic pressure rho U dphi/dx
+// integrated over the hull (lifting_pressure.h).
 // Used by the calm-water iteration (calm_water.h, CalmWaterOptions::transom_model).
 //
 // Frame: as calm_water.h: the wetted mesh at the attitude (earth-aligned axes), forces about
@@ -23,6 +24,11 @@ struct TransomSteadyOptions {
   double gravity_m_s2 = 9.81;
   double density_kg_m3 = 1025.0;
   int threads = 0;
+  // The Morino formulation's forward-speed waterline line term (lifting/morino_waterline_term.h)
+  // in the steady solve. Without it the hull's steady pitch moment is biased bow down
+  // (docs/theory.md 9.2: the classic Wigley at Fn 0.4, -0.25 N m against the source route's
+  // -2.93 N m; with it -2.58 N m).
+  bool waterline_term = true;
 };
 
 struct TransomSteadyFlow {
@@ -32,6 +38,7 @@ struct TransomSteadyFlow {
   Eigen::VectorXd wake_strength; // per strip, m^2/s
   int body_panels = 0;
   int strips = 0;
+  int waterline_segments = 0;  // of the line term (0 without it)
 };
 
 // Heave force (N, up) and pitch moment (N m, positive bow down, about (0, 0, heave_m)) of a

@@ -68,7 +68,14 @@ double InselMean(const std::string& observable, double fn) {
   return count > 0 ? sum / count : NAN;
 }
 
-TEST(WigleyCalmWaterTest, SinkageAndTrimAgainstInsel) {
+struct Bounds {
+  double sinkage_relative;  // |sinkage / Insel - 1|
+  double trim_deg;          // |trim - Insel|
+};
+
+// The iteration at Fn 0.3, 0.4, 0.5 with `o` (fresh water set here) against Insel's means, and
+// the trend: sinkage and bow-up trim grow with Fn.
+void CheckAgainstInsel(CalmWaterOptions o, const Bounds& bounds, const char* label) {
   absl::StatusOr<mesh::BuiltinHull> hull = mesh::MakeBuiltinHull("wigley:model=classic,length=1.8,panels=200");
   ASSERT_TRUE(hull.ok()) << hull.status();
   absl::StatusOr<mesh::PanelMesh> wetted = mesh::ClipAtWaterplane(hull->surface, mesh::Attitude{});
@@ -81,25 +88,45 @@ TEST(WigleyCalmWaterTest, SinkageAndTrimAgainstInsel) {
   mesh::MassProperties mp;
   mp.mass_kg = hs->displacement_kg;
   mp.centre_of_gravity_m = Eigen::Vector3d(hs->centre_of_buoyancy_m.x(), 0.0, 0.0);
-  CalmWaterOptions o;
   o.density_kg_m3 = kRho;
   o.gravity_m_s2 = kG;
   double last_sinkage = -1.0, last_trim = -1e9;
   for (const double fn : {0.3, 0.4, 0.5}) {
     absl::StatusOr<CalmWaterResult> r = SolveCalmWaterAttitude(hull->surface, mp, fn * std::sqrt(kG * kL), o);
-    ASSERT_TRUE(r.ok()) << r.status();
+    ASSERT_TRUE(r.ok()) << label << ": " << r.status();
     const double sinkage = -r->rise_of_cog_m / kDraught;  // Insel: positive down
     const double trim_up = -r->trim_deg;                  // Insel: positive bow up
     const double insel_s = InselMean("sinkage_over_draught", fn), insel_t = InselMean("trim", fn);
-    std::printf("  Fn %.2f: sinkage/T %.4f (Insel %.4f, %+.1f%%), trim %.2f deg bow up (Insel %.2f), %zu iterations, %.1f s\n",
-                fn, sinkage, insel_s, 100 * (sinkage / insel_s - 1), trim_up, insel_t, r->iterations.size(), r->seconds);
-    EXPECT_LT(std::abs(sinkage / insel_s - 1.0), kSinkageRelativeBound) << "Fn " << fn;
-    EXPECT_LT(std::abs(trim_up - insel_t), kTrimBoundDeg) << "Fn " << fn;
-    EXPECT_GT(sinkage, last_sinkage) << "sinkage must grow with Fn";
-    EXPECT_GT(trim_up, last_trim) << "bow-up trim must grow with Fn";
+    std::printf("  %s, Fn %.2f: sinkage/T %.4f (Insel %.4f, %+.1f%%), trim %.2f deg bow up (Insel %.2f), %zu iterations, %.1f s\n",
+                label, fn, sinkage, insel_s, 100 * (sinkage / insel_s - 1), trim_up, insel_t, r->iterations.size(), r->seconds);
+    EXPECT_LT(std::abs(sinkage / insel_s - 1.0), bounds.sinkage_relative) << label << ", Fn " << fn;
+    EXPECT_LT(std::abs(trim_up - insel_t), bounds.trim_deg) << label << ", Fn " << fn;
+    EXPECT_GT(sinkage, last_sinkage) << label << ": sinkage must grow with Fn";
+    EXPECT_GT(trim_up, last_trim) << label << ": bow-up trim must grow with Fn";
     last_sinkage = sinkage;
     last_trim = trim_up;
   }
+}
+
+TEST(WigleyCalmWaterTest, SinkageAndTrimAgainstInsel) {
+  CheckAgainstInsel(CalmWaterOptions{}, {kSinkageRelativeBound, kTrimBoundDeg}, "source route");
+}
+
+// The source-doublet (Morino) steady flow of the transom model (transom_steady_flow.h) on the
+// same hull, whole (no transom, no wake), with its waterline line term
+// (CalmWaterOptions::source_doublet_for_every_hull): the calm-water solver the PHF and AXE use.
+// Measured (session 9): Fn 0.3 / 0.4 / 0.5 sinkage/T 0.0274 / 0.0587 / 0.0748 (Insel -29 % /
+// -20 % / -15 %), trim 0.09 / 0.58 / 1.61 deg bow up (Insel -0.02 / 0.69 / 2.23). Without the
+// waterline term the steady moment at Fn 0.4 is 0.08 of this one's (trim about 0.05 deg,
+// docs/theory.md 9.2). Bounds: sinkage within 35 %, trim within 0.7 deg: this solver's linear
+// pressure uses the surface gradient of mu, and the surface gradient of the source route's OWN
+// potential already gives a heave force 13-18 % below its direct pressure-rate form on 100 and
+// 396 panels (mesh-independent, not yet explained; docs/theory.md 9.2); the trim bound is
+// twice the source route's 0.35 deg for the same reason. Weak: these bounds are loose.
+TEST(WigleyCalmWaterTest, SourceDoubletSinkageAndTrimAgainstInsel) {
+  CalmWaterOptions o;
+  o.source_doublet_for_every_hull = true;
+  CheckAgainstInsel(o, {0.35, 0.7}, "source-doublet");
 }
 
 }  // namespace
