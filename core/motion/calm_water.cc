@@ -201,26 +201,19 @@ absl::StatusOr<Eigen::Vector2d> CalmWaterSteadyForce(const mesh::PanelMesh& wett
                                                      const mesh::Attitude& att, double u,
                                                      const CalmWaterOptions& o) {
   if (u == 0.0) return Eigen::Vector2d::Zero();
+  TransomSteadyOptions so;
+  so.time_step_s = o.time_step_s;
+  so.memory_steps = o.memory_steps;
+  so.gravity_m_s2 = o.gravity_m_s2;
+  so.density_kg_m3 = o.density_kg_m3;
+  so.threads = o.threads;
+  so.waterline_term = o.transom_waterline_term;
   if (UsesSourceDoublet(wetted, u, o)) {
-    TransomSteadyOptions to;
-    to.time_step_s = o.time_step_s;
-    to.memory_steps = o.memory_steps;
-    to.gravity_m_s2 = o.gravity_m_s2;
-    to.density_kg_m3 = o.density_kg_m3;
-    to.threads = o.threads;
-    to.waterline_term = o.transom_waterline_term;
-    absl::StatusOr<TransomSteadyFlow> flow = SolveTransomSteadyFlow(wetted, att.heave_m, u, to);
+    absl::StatusOr<TransomSteadyFlow> flow = SolveTransomSteadyFlow(wetted, att.heave_m, u, so);
     if (!flow.ok()) return flow.status();
     return Eigen::Vector2d(flow->heave_force_n, flow->pitch_moment_nm);
   }
-  bem::InfluenceTableOptions to;
-  to.speed_m_s = u;
-  to.time_step_s = o.time_step_s;
-  to.lags = o.memory_steps;
-  to.gravity_m_s2 = o.gravity_m_s2;
-  to.water_density_kg_m3 = o.density_kg_m3;
-  to.threads = o.threads;
-  absl::StatusOr<bem::InfluenceTables> t = bem::InfluenceTables::Build(wetted, to);
+  absl::StatusOr<bem::InfluenceTables> t = bem::InfluenceTables::Build(wetted, SteadyTableOptions(u, so));
   if (!t.ok()) return t.status();
   absl::StatusOr<bem::RadiationImpulseResponse> r = bem::ComputeRadiationImpulseResponse(*t);
   if (!r.ok()) return r.status();

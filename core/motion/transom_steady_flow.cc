@@ -14,13 +14,7 @@
 
 namespace seaway::motion {
 
-absl::StatusOr<TransomSteadyFlow> SolveTransomSteadyFlow(const mesh::PanelMesh& wetted,
-                                                         double heave_m, double u,
-                                                         const TransomSteadyOptions& o) {
-  if (!(u > 0.0 && u <= 100.0)) {
-    return absl::InvalidArgumentError(
-        absl::StrFormat("transom steady flow: speed %g m/s: must be in (0, 100]", u));
-  }
+bem::InfluenceTableOptions SteadyTableOptions(double u, const TransomSteadyOptions& o) {
   bem::InfluenceTableOptions to;
   to.speed_m_s = u;
   to.time_step_s = o.time_step_s;
@@ -28,8 +22,18 @@ absl::StatusOr<TransomSteadyFlow> SolveTransomSteadyFlow(const mesh::PanelMesh& 
   to.gravity_m_s2 = o.gravity_m_s2;
   to.water_density_kg_m3 = o.density_kg_m3;
   to.threads = o.threads;
+  return to;
+}
+
+absl::StatusOr<TransomSteadyFlow> SolveTransomSteadyFlow(const mesh::PanelMesh& wetted,
+                                                         double heave_m, double u,
+                                                         const TransomSteadyOptions& o) {
+  if (!(u > 0.0 && u <= 100.0)) {
+    return absl::InvalidArgumentError(
+        absl::StrFormat("transom steady flow: speed %g m/s: must be in (0, 100]", u));
+  }
   absl::StatusOr<std::shared_ptr<const TransomHydrodynamics>> problem =
-      TransomHydrodynamics::Create(wetted, to, /*transom_flow=*/true);
+      TransomHydrodynamics::Create(wetted, SteadyTableOptions(u, o), /*transom_flow=*/true);
   if (!problem.ok()) return problem.status();
   const lifting::TransomLiftingSurface& tl = (*problem)->lifting_body();
   const lifting::LiftingSurface& surface = tl.surface;

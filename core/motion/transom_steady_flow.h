@@ -14,6 +14,7 @@
 #include <Eigen/Core>
 
 #include "absl/status/statusor.h"
+#include "core/bem/influence_tables.h"
 #include "core/mesh/panel_mesh.h"
 
 namespace seaway::motion {
@@ -30,6 +31,10 @@ struct TransomSteadyOptions {
   // -2.93 N m; with it -2.58 N m).
   bool waterline_term = true;
 };
+
+// The table options of a steady solve at speed u (m/s): U, dt, K, g, rho and threads of `o`
+// (the rest default). Shared by the source route's steady force (calm_water.cc).
+bem::InfluenceTableOptions SteadyTableOptions(double u, const TransomSteadyOptions& o);
 
 struct TransomSteadyFlow {
   double heave_force_n = 0.0;    // dynamic, full hull, N (positive up)
