@@ -40,8 +40,9 @@ absl::StatusOr<MorinoWaterlineTerm> MorinoWaterlineTerm::Build(const mesh::Panel
   for (const bem::WaterlineSegment& s : t.segments_) {
     t.gradient_.push_back(gradient.terms(s.source_panel));
     // The waterline's normal from the panel's (the surface normal's horizontal part is normal to
-    // the waterline of the smooth surface), oriented as the segment's; the segment's own is a
-    // polyline's and zig-zags where a clip moved vertices onto z = 0.
+    // the waterline of the smooth surface; both point into the fluid), the tangent's x-component
+    // signed along the segment's direction; the segment's own normal is a polyline's and
+    // zig-zags where a clip moved vertices onto z = 0.
     const Eigen::Vector3d& pn = body.geometry()[static_cast<std::size_t>(s.source_panel)].normal;
     Eigen::Vector2d normal(pn.x(), pn.y());
     normal = normal.norm() > 1e-3 ? Eigen::Vector2d(normal.normalized()) : s.normal;
@@ -101,6 +102,25 @@ absl::StatusOr<MorinoWaterlineTerm> MorinoWaterlineTerm::Build(const mesh::Panel
   return t;
 }
 
+int MorinoWaterlineTerm::chain_ends() const {
+  int ends = 0;
+  for (int w = 0; w < segments(); ++w) {
+    ends += (next_[static_cast<std::size_t>(w)] < 0 ? 1 : 0) + (previous_[static_cast<std::size_t>(w)] < 0 ? 1 : 0);
+  }
+  return ends;
+}
+
+absl::Status MorinoWaterlineTerm::CheckWeights(const std::vector<double>& c) const {
+  if (static_cast<int>(c.size()) != lags_ + 1) {
+    return absl::InvalidArgumentError(absl::StrFormat(
+        "Morino waterline term: %d lag weights, expected K + 1 = %d", static_cast<int>(c.size()), lags_ + 1));
+  }
+  for (double v : c) {
+    if (!std::isfinite(v)) return absl::InvalidArgumentError("Morino waterline term: a lag weight is not finite");
+  }
+  return absl::OkStatus();
+}
+
 Eigen::MatrixXd MorinoWaterlineTerm::LagSum(const std::vector<Eigen::MatrixXd>& x,
                                             const std::vector<double>& c) const {
   Eigen::MatrixXd sum = Eigen::MatrixXd::Zero(n_, segments());
@@ -108,7 +128,8 @@ Eigen::MatrixXd MorinoWaterlineTerm::LagSum(const std::vector<Eigen::MatrixXd>& 
   return dt_ * sum;
 }
 
-Eigen::MatrixXd MorinoWaterlineTerm::SteadyDoubletMatrix(const std::vector<double>& c) const {
+absl::StatusOr<Eigen::MatrixXd> MorinoWaterlineTerm::SteadyDoubletMatrix(const std::vector<double>& c) const {
+  if (absl::Status st = CheckWeights(c); !st.ok()) return st;
   Eigen::MatrixXd out = Eigen::MatrixXd::Zero(n_, n_);
   if (segments() == 0) return out;
   const Eigen::MatrixXd g = LagSum(potential_, c), gn = LagSum(normal_gradient_, c);
@@ -143,15 +164,21 @@ Eigen::MatrixXd MorinoWaterlineTerm::SteadyDoubletMatrix(const std::vector<doubl
   return out;
 }
 
-Eigen::VectorXd MorinoWaterlineTerm::SteadySourceTerm(const std::vector<double>& c,
-                                                      const Eigen::VectorXd& sigma) const {
+absl::StatusOr<Eigen::VectorXd> MorinoWaterlineTerm::SteadySourceTerm(const std::vector<double>& c,
+                                                                      const Eigen::VectorXd& sigma) const {
+  if (absl::Status st = CheckWeights(c); !st.ok()) return st;
+  if (sigma.size() != n_ || !sigma.allFinite()) {
+    return absl::InvalidArgumentError(absl::StrFormat(
+        "Morino waterline term: sigma has %d values (finite ones expected, one per body panel: %d)",
+        static_cast<int>(sigma.size()), n_));
+  }
   if (segments() == 0) return Eigen::VectorXd::Zero(n_);
   Eigen::VectorXd line(segments());
   for (int w = 0; w < segments(); ++w) {
     const bem::WaterlineSegment& s = segments_[static_cast<std::size_t>(w)];
     line[w] = normal_[static_cast<std::size_t>(w)].x() * s.n1 * sigma[s.source_panel];
   }
-  return speed_ * speed_ / gravity_ / kFourPi * (LagSum(potential_, c) * line);
+  return Eigen::VectorXd(speed_ * speed_ / gravity_ / kFourPi * (LagSum(potential_, c) * line));
 }
 
 }  // namespace seaway::lifting

@@ -69,12 +69,18 @@ class MorinoWaterlineTerm {
   int segments() const { return static_cast<int>(segments_.size()); }
   const std::vector<bem::WaterlineSegment>& segment_list() const { return segments_; }
 
-  // With lag weights c_m (index m = 1..K; size K + 1, index 0 unused): the N x N matrix that
-  // multiplies mu in the body rows (added to SolveSteady's matrix), and the N-vector of the
-  // sigma part (subtracted from its right-hand side).
-  Eigen::MatrixXd SteadyDoubletMatrix(const std::vector<double>& lag_weights) const;
-  Eigen::VectorXd SteadySourceTerm(const std::vector<double>& lag_weights,
-                                   const Eigen::VectorXd& sigma) const;
+  // With lag weights c_m (index m = 1..K; size K + 1, index 0 unused; they must be those of
+  // the solve the term joins, with this term's dt and K, e.g. SteadyLagWeights): the N x N
+  // matrix that multiplies mu in the body rows (added to SolveSteady's matrix), and the
+  // N-vector of the sigma part (subtracted from its right-hand side). InvalidArgument for
+  // weights of another size or sigma not of N finite values.
+  absl::StatusOr<Eigen::MatrixXd> SteadyDoubletMatrix(const std::vector<double>& lag_weights) const;
+  absl::StatusOr<Eigen::VectorXd> SteadySourceTerm(const std::vector<double>& lag_weights,
+                                                   const Eigen::VectorXd& sigma) const;
+  // Chain ends of the waterline (2 per open chain: the transom's corners or a half mesh's
+  // centreline; 0 for a closed one). More than expected means segments whose ends do not meet
+  // (a mesh with duplicated vertices), each end then taking the regularised end term.
+  int chain_ends() const;
 
  private:
   int n_ = 0, lags_ = 0;
@@ -89,6 +95,7 @@ class MorinoWaterlineTerm {
   // [m] N x W, m = 1..K (index 0 empty): int_w G^F dl, and int_w N . grad_p G^F dl (1/s, 1/(m s)).
   std::vector<Eigen::MatrixXd> potential_, normal_gradient_;
 
+  absl::Status CheckWeights(const std::vector<double>& c) const;
   // The lag sum dt sum_m c_m X^m (N x W).
   Eigen::MatrixXd LagSum(const std::vector<Eigen::MatrixXd>& x, const std::vector<double>& c) const;
 };

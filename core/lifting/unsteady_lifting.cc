@@ -311,6 +311,19 @@ absl::StatusOr<Eigen::VectorXd> UnsteadyLiftingStepper::SolveSteady(
     return absl::InvalidArgumentError(absl::StrFormat(
         "unsteady lifting: taper_fraction = %g: must be in [0, 1)", taper_fraction));
   }
+  if (body_matrix_addition != nullptr &&
+      (body_matrix_addition->rows() != n_body_ || body_matrix_addition->cols() != n_body_ ||
+       !body_matrix_addition->allFinite())) {
+    return absl::InvalidArgumentError(absl::StrFormat(
+        "unsteady lifting: body_matrix_addition is %d x %d (finite values expected, %d x %d)",
+        static_cast<int>(body_matrix_addition->rows()), static_cast<int>(body_matrix_addition->cols()),
+        n_body_, n_body_));
+  }
+  if (body_rhs_addition != nullptr && (body_rhs_addition->size() != n_body_ || !body_rhs_addition->allFinite())) {
+    return absl::InvalidArgumentError(absl::StrFormat(
+        "unsteady lifting: body_rhs_addition has %d values (finite values expected, %d)",
+        static_cast<int>(body_rhs_addition->size()), n_body_));
+  }
   Eigen::MatrixXd a = matrix_;
   // No time derivative in the steady state: undo the backward difference.
   for (int k = 0; k < n_strips_; ++k) {
@@ -331,17 +344,6 @@ absl::StatusOr<Eigen::VectorXd> UnsteadyLiftingStepper::SolveSteady(
     const std::vector<double> c = SteadyLagWeights(lags_, dt_, taper_fraction);
     AddMemorySums(*doublet_memory_, *source_memory_, n_body_, lags_, dt_,
                   [&](int m) { return c[static_cast<std::size_t>(m)]; }, a, source);
-  }
-  if (body_matrix_addition != nullptr &&
-      (body_matrix_addition->rows() != n_body_ || body_matrix_addition->cols() != n_body_)) {
-    return absl::InvalidArgumentError(absl::StrFormat(
-        "unsteady lifting: body_matrix_addition is %d x %d, the body has %d panels",
-        static_cast<int>(body_matrix_addition->rows()), static_cast<int>(body_matrix_addition->cols()), n_body_));
-  }
-  if (body_rhs_addition != nullptr && body_rhs_addition->size() != n_body_) {
-    return absl::InvalidArgumentError(absl::StrFormat(
-        "unsteady lifting: body_rhs_addition has %d values, the body has %d panels",
-        static_cast<int>(body_rhs_addition->size()), n_body_));
   }
   rhs.head(n_body_) = -source * sigma;
   if (body_matrix_addition != nullptr) a.topLeftCorner(n_body_, n_body_) += *body_matrix_addition;

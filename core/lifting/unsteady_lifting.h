@@ -62,7 +62,8 @@
 namespace seaway::lifting {
 
 // SolveSteady's lag weights c_m, m = 0..lags (c_0 = 0 unused): 1, or over the last
-// taper_fraction of the lags the raised cosine of bem::ResponseTransform.
+// taper_fraction of the lags the raised cosine of bem::ResponseTransform. Preconditions (the
+// callers' options are validated): lags >= 1, time_step_s > 0, taper_fraction in [0, 1).
 std::vector<double> SteadyLagWeights(int lags, double time_step_s, double taper_fraction);
 
 struct UnsteadyLiftingOptions {

@@ -124,6 +124,13 @@ absl::Status Iterate(const mesh::PanelMesh& surface, const mesh::MassProperties&
       snapped.waterline_snap_fraction = o.transom_waterline_snap;
       absl::StatusOr<mesh::PanelMesh> h = mesh::ClipAtWaterplane(surface, *att, snapped);
       if (!h.ok()) return h.status();
+      // CalmWaterSteadyForce decides the route again on the mesh it gets: it must be the same.
+      if (!UsesSourceDoublet(*h, u, o)) {
+        return absl::FailedPreconditionError(absl::StrFormat(
+            "calm water at U = %g m/s: the hydrodynamic clip (waterline snap %g) at heave %g m, "
+            "trim %g deg has lost the transom edge the exact clip has",
+            u, o.transom_waterline_snap, att->heave_m, att->trim_rad * 180.0 / kPi));
+      }
       hydrodynamic = std::move(*h);
     }
     absl::StatusOr<Eigen::Vector2d> dyn = CalmWaterSteadyForce(hydrodynamic ? *hydrodynamic : *wetted, *att, u, o);
@@ -135,8 +142,8 @@ absl::Status Iterate(const mesh::PanelMesh& surface, const mesh::MassProperties&
     if (log != nullptr) log->push_back(rec);
     if (progress) progress(it, rec);
     // A steady force of several times the weight is outside the linear steady flow's range (the
-    // PHF at 50 kn with the waterline term: 30 MN, 5.8 times the weight, at 2 deg of trim):
-    // say so now rather than after max_iterations.
+    // PHF at 50 kn with the waterline term: -15.2 MN at 2.29 deg of trim, then -57 MN, 11 times
+    // the weight, at 2.2 deg): say so now rather than after max_iterations.
     const double weight = mass.mass_kg * o.gravity_m_s2;
     if (std::abs((*dyn)(0)) > kMaxSteadyForceOverWeight * weight) {
       return absl::FailedPreconditionError(absl::StrFormat(
@@ -200,6 +207,10 @@ absl::Status Iterate(const mesh::PanelMesh& surface, const mesh::MassProperties&
 absl::StatusOr<Eigen::Vector2d> CalmWaterSteadyForce(const mesh::PanelMesh& wetted,
                                                      const mesh::Attitude& att, double u,
                                                      const CalmWaterOptions& o) {
+  if (absl::Status st = o.Validate(); !st.ok()) return st;
+  if (!(u >= 0.0 && u <= 100.0)) {
+    return absl::InvalidArgumentError(absl::StrFormat("steady force: speed %g m/s is outside [0, 100]", u));
+  }
   if (u == 0.0) return Eigen::Vector2d::Zero();
   TransomSteadyOptions so;
   so.time_step_s = o.time_step_s;

@@ -99,8 +99,8 @@ struct CalmWaterResult {
 // body origin at (0, 0, heave)) on `wetted` (the wetted hull at `attitude`, earth-aligned) at
 // speed u (m/s, >= 0; 0 gives zero): the source route's linear pressure above or, with
 // options.transom_model and a transom on `wetted` (or options.source_doublet_for_every_hull),
-// the source-doublet solver's
-// (transom_steady_flow.h). One evaluation of the iteration; errors of the table builds.
+// the source-doublet solver's (transom_steady_flow.h). One evaluation of the iteration.
+// InvalidArgument for bad options or u outside [0, 100] m/s; errors of the table builds.
 absl::StatusOr<Eigen::Vector2d> CalmWaterSteadyForce(const mesh::PanelMesh& wetted,
                                                      const mesh::Attitude& attitude, double u,
                                                      const CalmWaterOptions& options);

@@ -53,8 +53,12 @@ absl::StatusOr<TransomSteadyFlow> SolveTransomSteadyFlow(const mesh::PanelMesh& 
     absl::StatusOr<lifting::MorinoWaterlineTerm> term = lifting::MorinoWaterlineTerm::Build(surface.body, wo);
     if (!term.ok()) return term.status();
     const std::vector<double> c = lifting::SteadyLagWeights(o.memory_steps, o.time_step_s, bem::kDefaultTaperFraction);
-    line_matrix = term->SteadyDoubletMatrix(c);
-    line_sigma = term->SteadySourceTerm(c, sigma);
+    absl::StatusOr<Eigen::MatrixXd> matrix = term->SteadyDoubletMatrix(c);
+    if (!matrix.ok()) return matrix.status();
+    absl::StatusOr<Eigen::VectorXd> source_part = term->SteadySourceTerm(c, sigma);
+    if (!source_part.ok()) return source_part.status();
+    line_matrix = *std::move(matrix);
+    line_sigma = *std::move(source_part);
     segments = term->segments();
   }
   absl::StatusOr<Eigen::VectorXd> x = (*problem)->stepper().SolveSteady(

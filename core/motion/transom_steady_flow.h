@@ -28,7 +28,7 @@ struct TransomSteadyOptions {
   // The Morino formulation's forward-speed waterline line term (lifting/morino_waterline_term.h)
   // in the steady solve. Without it the hull's steady pitch moment is biased bow down
   // (docs/theory.md 9.2: the classic Wigley at Fn 0.4, -0.25 N m against the source route's
-  // -2.93 N m; with it -2.58 N m).
+  // -2.93 N m; with it -2.56 N m).
   bool waterline_term = true;
 };
 

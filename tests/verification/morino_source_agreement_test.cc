@@ -37,6 +37,7 @@
 
 #include "core/bem/rankine_influence.h"
 #include "core/lifting/lifting_pressure.h"
+#include "core/lifting/morino_waterline_term.h"
 #include "core/lifting/surface_gradient.h"
 #include "core/lifting/unsteady_lifting.h"
 #include "core/mesh/clip.h"
@@ -139,6 +140,17 @@ TEST(MorinoSourceAgreementTest, WigleySteadyForceWithTheFreeSurfaceAgrees) {
               (*source)(1), morino->pitch_moment_nm, 100.0 * (morino->pitch_moment_nm / (*source)(1) - 1.0));
   EXPECT_LT(std::abs(morino->heave_force_n / (*source)(0) - 1.0), 0.25);
   EXPECT_LT(std::abs(morino->pitch_moment_nm / (*source)(1) - 1.0), 0.20);
+  // The half hull's waterline is one chain, stern to bow, both ends on the centreline.
+  MorinoWaterlineOptions wo;
+  wo.speed_m_s = u;
+  wo.gravity_m_s2 = kG;
+  wo.lags = 2;
+  absl::StatusOr<MorinoWaterlineTerm> term = MorinoWaterlineTerm::Build(*wetted, wo);
+  ASSERT_TRUE(term.ok()) << term.status();
+  EXPECT_EQ(term->chain_ends(), 2);
+  EXPECT_EQ(term->segments(), morino->waterline_segments);
+  // Weights of another length are refused, not read past their end.
+  EXPECT_FALSE(term->SteadyDoubletMatrix(std::vector<double>(2, 1.0)).ok());
 }
 
 }  // namespace

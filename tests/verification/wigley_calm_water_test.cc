@@ -115,10 +115,10 @@ TEST(WigleyCalmWaterTest, SinkageAndTrimAgainstInsel) {
 // The source-doublet (Morino) steady flow of the transom model (transom_steady_flow.h) on the
 // same hull, whole (no transom, no wake), with its waterline line term
 // (CalmWaterOptions::source_doublet_for_every_hull): the calm-water solver the PHF and AXE use.
-// Measured (session 9): Fn 0.3 / 0.4 / 0.5 sinkage/T 0.0274 / 0.0587 / 0.0748 (Insel -29 % /
-// -20 % / -15 %), trim 0.09 / 0.58 / 1.61 deg bow up (Insel -0.02 / 0.69 / 2.23). Without the
-// waterline term the steady moment at Fn 0.4 is 0.08 of this one's (trim about 0.05 deg,
-// docs/theory.md 9.2). Bounds: sinkage within 35 %, trim within 0.7 deg: this solver's linear
+// Measured (session 9): Fn 0.3 / 0.4 / 0.5 sinkage/T 0.0274 / 0.0587 / 0.0750 (Insel -29 % /
+// -20 % / -15 %), trim 0.08 / 0.58 / 1.62 deg bow up (Insel -0.02 / 0.69 / 2.23). Without the
+// waterline term the steady moment at Fn 0.4 is 0.08 of the source route's (trim about 0.05
+// deg, docs/theory.md 9.2.1). Bounds: sinkage within 35 %, trim within 0.7 deg: this solver's linear
 // pressure uses the surface gradient of mu, and the surface gradient of the source route's OWN
 // potential already gives a heave force 13-18 % below its direct pressure-rate form on 100 and
 // 396 panels (mesh-independent, not yet explained; docs/theory.md 9.2); the trim bound is
