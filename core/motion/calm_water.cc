@@ -179,7 +179,7 @@ absl::Status Iterate(const mesh::PanelMesh& surface, const mesh::MassProperties&
     // Per component: noise, not a drift, when its last three full steps are within the
     // tolerance or do not all point the same way (a slow drift keeps its sign).
     auto within = [&](int c) {
-      bool all = it >= 2;
+      bool all = true;
       for (const Eigen::Vector2d& r : recent) all = all && std::abs(r(c)) < 1.0;
       return all;
     };
