@@ -16,6 +16,9 @@ namespace seaway::server {
 // 5: the source-doublet steady flow (transom hulls) carries its waterline line term
 //    (lifting/morino_waterline_term.h), and a steady force above 3 times the weight stops the
 //    iteration at once.
-inline constexpr int kCalmWaterCodeVersion = 5;
+// 6: the steady pressure from the full Bernoulli equation (the quadratic term, both routes), and
+//    the source route's steady pressure without the twice-counted Rankine term (radiation_impulse.cc
+//    step 0).
+inline constexpr int kCalmWaterCodeVersion = 6;
 
 }  // namespace seaway::server

@@ -12,6 +12,7 @@
 
 namespace seaway::bem {
 namespace {
+constexpr double kPi = 3.14159265358979323846;
 
 
 // Modes of a symmetry class (all six on a full mesh).
@@ -141,7 +142,15 @@ absl::StatusOr<RadiationImpulseResponse> ComputeRadiationImpulseResponse(
       // At t = 0+ the memory part s and chi are 0 (the impulse is sigma_inf delta(t) itself).
       const Eigen::MatrixXd chi = step == 0 ? zero : stepper.potential();
       const Eigen::MatrixXd ps = step == 0 ? zero : stepper.rankine_potential();
-      const Eigen::MatrixXd& b = stepper.pressure_rate();
+      // b: at t = 0+ only the regular part, -(1/4 pi) Pt^0 sigma_inf (the header's b^0). The
+      // stepper's b^0 also holds -U V sigma^0 = -(2 U / dt) V sigma_inf, the discrete delta of
+      // the impulsive -U (V sigma_inf) delta(t), which direct_damping_inf (and the steady
+      // pressure's Rankine term) already carry: kept in, the record's trapezoid weight dt / 2
+      // counted that term twice (the calm-water source route's heave force was 16 % too large on
+      // the classic Wigley at Fn 0.4, docs/theory.md 9.2.1).
+      const Eigen::MatrixXd b = step == 0 ? Eigen::MatrixXd(-(1.0 / (4.0 * kPi)) *
+                                                            (tables.memory_dt_lag_zero(c) * sigma_inf))
+                                          : stepper.pressure_rate();
       const Eigen::MatrixXd f = weighted.transpose() * chi;
       const Eigen::MatrixXd g1 = weighted.transpose() * ps;
       const Eigen::MatrixXd g2 = weighted.transpose() * b;

@@ -22,4 +22,17 @@ Eigen::VectorXd SteadyDynamicPressure(const LiftingSurface& surface, const Surfa
   return p;
 }
 
+Eigen::VectorXd QuadraticBernoulliPressure(const mesh::PanelMesh& mesh, const SurfaceGradient& gradient,
+                                           const Eigen::VectorXd& phi, const Eigen::VectorXd& dphi_dn,
+                                           double density_kg_m3, const std::vector<int>& skip) {
+  const int n = mesh.panel_count();
+  Eigen::VectorXd p(n);
+  for (int i = 0; i < n; ++i) {
+    const Eigen::Vector3d v = gradient.Apply(i, phi) + mesh.geometry()[static_cast<std::size_t>(i)].normal * dphi_dn[i];
+    p[i] = -0.5 * density_kg_m3 * v.squaredNorm();
+  }
+  for (const int i : skip) p[i] = 0.0;
+  return p;
+}
+
 }  // namespace seaway::lifting

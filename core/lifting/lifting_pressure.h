@@ -24,4 +24,14 @@ Eigen::VectorXd SteadyDynamicPressure(const LiftingSurface& surface, const Surfa
                                       double speed_m_s, double density_kg_m3,
                                       const std::vector<double>& last_row_pressure_pa = {});
 
+// The quadratic term of the steady Bernoulli equation, -(rho / 2) |grad phi|^2 (Pa per panel),
+// for a perturbation potential phi about the uniform stream (the full steady dynamic pressure is
+// rho U dphi/dx - (rho / 2) |grad phi|^2). grad phi on panel i = the tangential gradient of phi
+// (SurfaceGradient; first order) + n_i dphi/dn. phi (m^2/s) and dphi_dn (m/s): per panel of
+// `mesh`, the mesh `gradient` was built on. Panels listed in `skip` get 0 (the last rows of a
+// dry transom, whose total pressure the closing condition fixes).
+Eigen::VectorXd QuadraticBernoulliPressure(const mesh::PanelMesh& mesh, const SurfaceGradient& gradient,
+                                           const Eigen::VectorXd& phi, const Eigen::VectorXd& dphi_dn,
+                                           double density_kg_m3, const std::vector<int>& skip = {});
+
 }  // namespace seaway::lifting

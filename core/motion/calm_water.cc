@@ -12,6 +12,8 @@
 #include "core/bem/influence_tables.h"
 #include "core/bem/radiation_impulse.h"
 #include "core/bem/response_transform.h"
+#include "core/lifting/lifting_pressure.h"
+#include "core/lifting/surface_gradient.h"
 #include "core/mesh/clip.h"
 #include "core/mesh/transom_detection.h"
 #include "core/motion/transom_steady_flow.h"
@@ -219,6 +221,7 @@ absl::StatusOr<Eigen::Vector2d> CalmWaterSteadyForce(const mesh::PanelMesh& wett
   so.density_kg_m3 = o.density_kg_m3;
   so.threads = o.threads;
   so.waterline_term = o.transom_waterline_term;
+  so.quadratic_pressure = o.quadratic_pressure;
   if (UsesSourceDoublet(wetted, u, o)) {
     absl::StatusOr<TransomSteadyFlow> flow = SolveTransomSteadyFlow(wetted, att.heave_m, u, so);
     if (!flow.ok()) return flow.status();
@@ -232,7 +235,18 @@ absl::StatusOr<Eigen::Vector2d> CalmWaterSteadyForce(const mesh::PanelMesh& wett
   // Surge (mode 0) is in the symmetric class.
   const Eigen::VectorXd vx_sigma = t->rankine().velocity_x(bem::SymmetryClass::kSymmetric) * r->sigma_inf.col(0);
   const Eigen::VectorXd memory = r->panel_b[0] * record.weights();
-  const Eigen::VectorXd pressure = -o.density_kg_m3 * u * (-u * vx_sigma + memory);  // Pa
+  Eigen::VectorXd pressure = -o.density_kg_m3 * u * (-u * vx_sigma + memory);  // Pa
+  if (o.quadratic_pressure) {
+    // The steady potential (a surge step of speed u at the record's end, tapered as the memory):
+    // u (P sigma_inf + sum_n w_n chi^n), with dphi/dn = u n_x.
+    const Eigen::VectorXd phi =
+        u * (t->rankine().potential(bem::SymmetryClass::kSymmetric) * r->sigma_inf.col(0) +
+             r->panel_chi[0] * record.weights());
+    Eigen::VectorXd dphi_dn(wetted.panel_count());
+    for (int i = 0; i < wetted.panel_count(); ++i) dphi_dn[i] = u * wetted.geometry()[static_cast<std::size_t>(i)].normal.x();
+    pressure += lifting::QuadraticBernoulliPressure(wetted, lifting::SurfaceGradient(wetted), phi, dphi_dn,
+                                                    o.density_kg_m3);
+  }
   return HeaveForceAndPitchMoment(wetted, pressure, att.heave_m);
 }
 

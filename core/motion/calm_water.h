@@ -61,6 +61,9 @@ struct CalmWaterOptions {
   double transom_waterline_snap = 0.3;
   // The source-doublet steady flow's waterline line term (TransomSteadyOptions::waterline_term).
   bool transom_waterline_term = true;
+  // The steady dynamic pressure of both routes from the full Bernoulli equation, rho U dphi/dx
+  // - (rho / 2) |grad phi|^2 (TransomSteadyOptions::quadratic_pressure); off: the linear part.
+  bool quadratic_pressure = true;
   // Studies and tests: hulls WITHOUT a transom also take the source-doublet steady flow (the
   // whole wetted hull, no wake, on the hydrodynamic mesh) instead of the source route, so the
   // two can be compared (tests/verification/wigley_calm_water_test.cc).

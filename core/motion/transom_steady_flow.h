@@ -30,6 +30,11 @@ struct TransomSteadyOptions {
   // (docs/theory.md 9.2: the classic Wigley at Fn 0.4, -0.25 N m against the source route's
   // -2.93 N m; with it -2.56 N m).
   bool waterline_term = true;
+  // The steady dynamic pressure from the full Bernoulli equation, rho U dphi/dx - (rho / 2)
+  // |grad phi|^2 (lifting::QuadraticBernoulliPressure), not its linear part alone. The quadratic
+  // term is 13-15 % of the heave force of the classic Wigley at Fn 0.3-0.5 (docs/theory.md
+  // 9.2.1). Off: the linear pressure (the body-linear radiation and diffraction keep it).
+  bool quadratic_pressure = true;
 };
 
 // The table options of a steady solve at speed u (m/s): U, dt, K, g, rho and threads of `o`
@@ -39,7 +44,7 @@ bem::InfluenceTableOptions SteadyTableOptions(double u, const TransomSteadyOptio
 struct TransomSteadyFlow {
   double heave_force_n = 0.0;    // dynamic, full hull, N (positive up)
   double pitch_moment_nm = 0.0;  // about (0, 0, heave), N m (positive bow down)
-  Eigen::VectorXd pressure_pa;   // linear dynamic pressure per panel of the dry-transom body
+  Eigen::VectorXd pressure_pa;   // dynamic pressure per panel of the dry-transom body (Pa)
   Eigen::VectorXd wake_strength; // per strip, m^2/s
   int body_panels = 0;
   int strips = 0;

@@ -22,12 +22,16 @@
 // With the free surface (the calm-water steady force, motion/calm_water.h CalmWaterSteadyForce
 // against motion/transom_steady_flow.h on the same hull without a transom, with its waterline
 // line term; classic Wigley L 1.8 m, 100 stored panels, Fn 0.4, dt 0.05 s, K 100, fresh
-// water), measured: heave force source -15.80 N, Morino -13.17 N (-16.6 %); pitch moment
-// -2.930 N m against -2.561 N m (-12.6 %); without the line term -14.22 N and -0.245 N m (the
-// moment 0.08 of the source route's). On 396 panels (before the term took the waterline's
-// normal from the panels) -16.07 / -12.45 N and -2.936 / -2.305 N m.
-// Bounds: heave 25 % (the source route's two pressure forms, its direct pressure-rate form and
-// the surface gradient of its own potential, -13.59 N, already differ by 14 %), moment 20 %.
+// water; both with the full-Bernoulli steady pressure, calm-water code version 6), measured:
+// heave force source -15.18 N, Morino -15.06 N (-0.8 %); pitch moment -3.042 N m against
+// -2.658 N m (-12.6 %). Linear pressure alone: -13.44 / -13.17 N (-2.0 %), -2.930 / -2.561 N m.
+// (Until version 6 the source route's steady pressure counted its Rankine term twice, -15.80 N:
+// the "13-18 % gap between its pressure forms" of earlier notes. The surface gradient of the
+// source route's own potential gives -13.59 N, 1.1 % from its direct form.) Without the
+// Morino waterline line term the moment is -0.245 N m, 0.08 of the source route's.
+// Bounds: heave 5 % (the two routes' linear heave forces agree within 2 % here and within 3.6 %
+// in the Rankine problem above; the quadratic term uses the same surface gradient), moment 20 %
+// (the waterline term's discretisation: 100 -> 396 panels moved it 10 %, docs/theory.md 9.2.1).
 
 #include <gtest/gtest.h>
 
@@ -138,7 +142,7 @@ TEST(MorinoSourceAgreementTest, WigleySteadyForceWithTheFreeSurfaceAgrees) {
               "pitch moment source %.4f N m, Morino %.4f N m (%+.2f%%)\n",
               (*source)(0), morino->heave_force_n, 100.0 * (morino->heave_force_n / (*source)(0) - 1.0),
               (*source)(1), morino->pitch_moment_nm, 100.0 * (morino->pitch_moment_nm / (*source)(1) - 1.0));
-  EXPECT_LT(std::abs(morino->heave_force_n / (*source)(0) - 1.0), 0.25);
+  EXPECT_LT(std::abs(morino->heave_force_n / (*source)(0) - 1.0), 0.05);
   EXPECT_LT(std::abs(morino->pitch_moment_nm / (*source)(1) - 1.0), 0.20);
   // The half hull's waterline is one chain, stern to bow, both ends on the centreline.
   MorinoWaterlineOptions wo;
