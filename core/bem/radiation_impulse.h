@@ -93,7 +93,9 @@ struct RadiationImpulseResponse {
   Eigen::MatrixXd kernel;
   // Panel-level responses for the response route, per stored panel i and mode j:
   // sigma_inf(i, j) (m/s per unit velocity impulse... per m), and for n = 0..steps the potential
-  // chi (column n of panel_chi[j], m^2/s^2 per m/s) and b (panel_b[j], m^2/s^3 per m/s).
+  // chi (column n of panel_chi[j], m^2/s^2 per m/s) and b (panel_b[j], m^2/s^3 per m/s). Column 0
+  // of both is the regular part at t = 0+ only (chi 0, b = -(1/4 pi) Pt^0 sigma_inf): the
+  // impulsive parts are A_inf's phi_inf and direct_damping_inf's -U V sigma_inf.
   Eigen::Matrix<double, Eigen::Dynamic, 6> sigma_inf;
   std::vector<Eigen::MatrixXd> panel_chi;  // [j] N x (steps + 1)
   std::vector<Eigen::MatrixXd> panel_b;    // [j] N x (steps + 1)

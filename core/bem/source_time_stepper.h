@@ -35,7 +35,9 @@ class SourceTimeStepper {
                     bool with_pressure_rate);
 
   // sigma^0 (N x columns, m/s); zero by default. Only before the first Step. Also sets phi^0
-  // (= P sigma^0) and b^0 for it.
+  // (= P sigma^0) and b^0 for it. A caller that stands for an impulse with sigma^0 = 2
+  // sigma_inf / dt gets phi^0, P sigma^0 and b^0 of that discrete delta (b^0 holds -(2 U / dt)
+  // V sigma_inf): they are not the regular parts at t = 0+ (radiation_impulse.cc takes those).
   void SetInitialSources(const Eigen::MatrixXd& sigma0);
   // An established record instead of a start at rest: past[m] = sigma^(-m), m = 0..K (N x
   // columns each, m/s), e.g. the periodic steady state of a sea that has been running forever

@@ -1,5 +1,7 @@
 #include "core/lifting/lifting_pressure.h"
 
+#include <cstdlib>
+
 namespace seaway::lifting {
 
 Eigen::VectorXd SteadyDynamicPressure(const LiftingSurface& surface, const SurfaceGradient& gradient,
@@ -26,6 +28,10 @@ Eigen::VectorXd QuadraticBernoulliPressure(const mesh::PanelMesh& mesh, const Su
                                            const Eigen::VectorXd& phi, const Eigen::VectorXd& dphi_dn,
                                            double density_kg_m3, const std::vector<int>& skip) {
   const int n = mesh.panel_count();
+  if (phi.size() != n || dphi_dn.size() != n) std::abort();  // a caller bug (sizes per panel)
+  for (const int i : skip) {
+    if (i < 0 || i >= n) std::abort();
+  }
   Eigen::VectorXd p(n);
   for (int i = 0; i < n; ++i) {
     const Eigen::Vector3d v = gradient.Apply(i, phi) + mesh.geometry()[static_cast<std::size_t>(i)].normal * dphi_dn[i];

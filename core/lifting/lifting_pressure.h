@@ -29,7 +29,8 @@ Eigen::VectorXd SteadyDynamicPressure(const LiftingSurface& surface, const Surfa
 // rho U dphi/dx - (rho / 2) |grad phi|^2). grad phi on panel i = the tangential gradient of phi
 // (SurfaceGradient; first order) + n_i dphi/dn. phi (m^2/s) and dphi_dn (m/s): per panel of
 // `mesh`, the mesh `gradient` was built on. Panels listed in `skip` get 0 (the last rows of a
-// dry transom, whose total pressure the closing condition fixes).
+// dry transom, whose total pressure the closing condition fixes). Sizes other than the mesh's
+// panel count, or a skip index outside it, abort (a caller bug).
 Eigen::VectorXd QuadraticBernoulliPressure(const mesh::PanelMesh& mesh, const SurfaceGradient& gradient,
                                            const Eigen::VectorXd& phi, const Eigen::VectorXd& dphi_dn,
                                            double density_kg_m3, const std::vector<int>& skip = {});

@@ -15,8 +15,10 @@
 // condition d phi/dn = U n_1 from t = 0, bem/radiation_impulse.h): the linear pressure
 //   p_i = -rho (d/dt - U d/dx) phi_i = -rho U [ -U (V sigma_inf)_i + int_0^T taper b_i dt ]
 // per panel (V the Rankine x-velocity, b the memory part's pressure rate of the surge impulse
-// response; the record's P s term decays). Only the linear Bernoulli term: the quadratic
-// -(1/2) rho |grad phi|^2 needs the full panel velocity, which the solver does not provide yet.
+// response, regular part only; the record's P s term decays), plus, with
+// CalmWaterOptions::quadratic_pressure (on), the quadratic Bernoulli term -(1/2) rho
+// |grad phi|^2, grad phi from the surface gradient of the step response's potential and the
+// body condition (lifting::QuadraticBernoulliPressure; docs/theory.md 9.2.2).
 // The record's taper (bem::kDefaultTaperFraction over K dt) averages the oscillating 1/t tail of
 // the forward-speed memory.
 //
@@ -100,7 +102,7 @@ struct CalmWaterResult {
 
 // The steady dynamic heave force (N, up) and pitch moment (N m, positive bow down, about the
 // body origin at (0, 0, heave)) on `wetted` (the wetted hull at `attitude`, earth-aligned) at
-// speed u (m/s, >= 0; 0 gives zero): the source route's linear pressure above or, with
+// speed u (m/s, >= 0; 0 gives zero): the source route's pressure above or, with
 // options.transom_model and a transom on `wetted` (or options.source_doublet_for_every_hull),
 // the source-doublet solver's (transom_steady_flow.h). One evaluation of the iteration.
 // InvalidArgument for bad options or u outside [0, 100] m/s; errors of the table builds.

@@ -4,8 +4,9 @@
 // face, the wake shed at the transom edge and atmospheric pressure at the last panel row
 // (core/lifting/transom_lifting_surface.h), in its steady state (one solve; the memory's lag
 // sums tapered as the source route's record, bem::kDefaultTaperFraction) with the waterline line
-// term (TransomSteadyOptions::waterline_term), and the linear dynamic pressure rho U dphi/dx
-// integrated over the hull (lifting_pressure.h).
+// term (TransomSteadyOptions::waterline_term), and the dynamic pressure rho U dphi/dx -
+// (rho / 2) |grad phi|^2 (TransomSteadyOptions::quadratic_pressure; the linear part alone when
+// off) integrated over the hull (lifting_pressure.h).
 // Used by the calm-water iteration (calm_water.h, CalmWaterOptions::transom_model).
 //
 // Frame: as calm_water.h: the wetted mesh at the attitude (earth-aligned axes), forces about
@@ -33,7 +34,7 @@ struct TransomSteadyOptions {
   // The steady dynamic pressure from the full Bernoulli equation, rho U dphi/dx - (rho / 2)
   // |grad phi|^2 (lifting::QuadraticBernoulliPressure), not its linear part alone. The quadratic
   // term is 13-15 % of the heave force of the classic Wigley at Fn 0.3-0.5 (docs/theory.md
-  // 9.2.1). Off: the linear pressure (the body-linear radiation and diffraction keep it).
+  // 9.2.2). Off: the linear pressure (the body-linear radiation and diffraction keep it).
   bool quadratic_pressure = true;
 };
 

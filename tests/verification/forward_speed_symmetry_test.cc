@@ -7,7 +7,7 @@
 // waterline. This tests the memory tables at speed (offset U t, reciprocity of the panel
 // integrals), the impulse responses, the m-terms and the Ogilvie-Tuck force form together: a
 // wrong offset sign, a missing m-term row or the direct force form break it (measured: the
-// direct form gives A35 = -1.55e4 against A53 = +7.97e3 at omega' = 1).
+// direct form gives A35 = -1.42e4 against A53 = +7.10e3 at omega' = 1, taper 0.5).
 // (For a surface-piercing hull the relations carry a waterline line integral, docs/theory.md
 // section 5.5; wigley_timman_newman_test.cc checks the Wigley III against that form.)
 //

@@ -157,5 +157,41 @@ TEST(MorinoSourceAgreementTest, WigleySteadyForceWithTheFreeSurfaceAgrees) {
   EXPECT_FALSE(term->SteadyDoubletMatrix(std::vector<double>(2, 1.0)).ok());
 }
 
+// The quadratic Bernoulli term of the two routes (calm-water code version 6): on minus off, the
+// same Wigley as above. Measured: source -1.74 N, Morino -1.89 N (8 %); both routes' linear
+// forces as above. Bound 15 % (both take grad phi from the same first-order surface gradient,
+// of two potentials that agree within the 3 % of the Rankine problem and the 2 % of the linear
+// forces above; squared, those differences roughly double).
+TEST(MorinoSourceAgreementTest, WigleyQuadraticPressureTermsAgree) {
+  constexpr double kG = 9.81, kRho = 1000.0;
+  const double u = 0.4 * std::sqrt(kG * 1.8);
+  absl::StatusOr<mesh::BuiltinHull> hull = mesh::MakeBuiltinHull("wigley:model=classic,length=1.8,panels=200");
+  ASSERT_TRUE(hull.ok()) << hull.status();
+  absl::StatusOr<mesh::PanelMesh> wetted = mesh::ClipAtWaterplane(hull->surface, mesh::Attitude{});
+  ASSERT_TRUE(wetted.ok()) << wetted.status();
+  motion::CalmWaterOptions co;
+  co.density_kg_m3 = kRho;
+  co.gravity_m_s2 = kG;
+  motion::TransomSteadyOptions to;
+  to.density_kg_m3 = kRho;
+  to.gravity_m_s2 = kG;
+  double source[2], morino[2];
+  for (const bool quadratic : {true, false}) {
+    co.quadratic_pressure = quadratic;
+    to.quadratic_pressure = quadratic;
+    absl::StatusOr<Eigen::Vector2d> s = motion::CalmWaterSteadyForce(*wetted, mesh::Attitude{}, u, co);
+    ASSERT_TRUE(s.ok()) << s.status();
+    absl::StatusOr<motion::TransomSteadyFlow> m = motion::SolveTransomSteadyFlow(*wetted, 0.0, u, to);
+    ASSERT_TRUE(m.ok()) << m.status();
+    source[quadratic ? 0 : 1] = (*s)(0);
+    morino[quadratic ? 0 : 1] = m->heave_force_n;
+  }
+  const double qs = source[0] - source[1], qm = morino[0] - morino[1];
+  std::printf("Wigley Fn 0.4 quadratic term of the heave force: source %.4f N, Morino %.4f N (%+.1f%%); linear "
+              "%.4f / %.4f N\n", qs, qm, 100.0 * (qm / qs - 1.0), source[1], morino[1]);
+  EXPECT_LT(qs, 0.0);
+  EXPECT_LT(std::abs(qm / qs - 1.0), 0.15);
+}
+
 }  // namespace
 }  // namespace seaway::lifting

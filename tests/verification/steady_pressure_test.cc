@@ -20,6 +20,9 @@
 //    agrees within 0.5 %). Before the fix of the impulse response's step 0 (which kept the
 //    discrete delta of the impulsive -U V sigma_inf term in b as well) the direct form gave
 //    -15.80 N, 16 % off, and this check fails.
+// 3. On a hull with a dry transom (the PHF, 25 kn) the quadratic term leaves the last rows at
+//    the closing condition's pressure rho g z (atmospheric total pressure, exactly), and adds
+//    suction (<= 0) everywhere else.
 
 #include <gtest/gtest.h>
 
@@ -31,6 +34,7 @@
 #include "core/bem/response_transform.h"
 #include "core/lifting/lifting_pressure.h"
 #include "core/lifting/surface_gradient.h"
+#include "core/lifting/transom_lifting_surface.h"
 #include "core/mesh/clip.h"
 #include "core/mesh/parametric/builtin_hull.h"
 #include "core/motion/calm_water.h"
@@ -103,6 +107,47 @@ TEST(SteadyPressureTest, SourceRoutePressureFormsAgreeOnTheWigley) {
   std::printf("Wigley Fn 0.4 source route, linear steady heave force: direct %.4f N, surface gradient %.4f N (%+.2f%%)\n",
               fd, fg, 100.0 * (fg / fd - 1.0));
   EXPECT_LT(std::abs(fg / fd - 1.0), 0.03);
+}
+
+TEST(SteadyPressureTest, DryTransomLastRowsKeepTheirClosingPressure) {
+  constexpr double kG = 9.81, kRho = 1025.0;
+  const double u = 25.0 * 1852.0 / 3600.0;
+  absl::StatusOr<mesh::BuiltinHull> hull = mesh::MakeBuiltinHull("phf:panels=200");
+  ASSERT_TRUE(hull.ok()) << hull.status();
+  absl::StatusOr<mesh::PanelMesh> wetted = mesh::ClipAtWaterplane(hull->surface, mesh::Attitude{});
+  ASSERT_TRUE(wetted.ok()) << wetted.status();
+  absl::StatusOr<lifting::TransomLiftingSurface> body = lifting::MakeTransomLiftingSurface(*wetted);
+  ASSERT_TRUE(body.ok()) << body.status();
+  ASSERT_GT(body->surface.strips.size(), 0u);
+  TransomSteadyOptions o;
+  o.density_kg_m3 = kRho;
+  o.gravity_m_s2 = kG;
+  absl::StatusOr<TransomSteadyFlow> with = SolveTransomSteadyFlow(*wetted, 0.0, u, o);
+  ASSERT_TRUE(with.ok()) << with.status();
+  o.quadratic_pressure = false;
+  absl::StatusOr<TransomSteadyFlow> without = SolveTransomSteadyFlow(*wetted, 0.0, u, o);
+  ASSERT_TRUE(without.ok()) << without.status();
+  ASSERT_EQ(with->pressure_pa.size(), body->surface.body.panel_count());
+  std::vector<bool> last(static_cast<std::size_t>(body->surface.body.panel_count()), false);
+  for (std::size_t k = 0; k < body->surface.strips.size(); ++k) {
+    for (const lifting::WeightedPanel& w : body->surface.strips[k].last_row) {
+      last[static_cast<std::size_t>(w.panel)] = true;
+      EXPECT_DOUBLE_EQ(with->pressure_pa[w.panel], kRho * kG * body->last_row_z_m[k]) << "panel " << w.panel;
+    }
+  }
+  const Eigen::VectorXd added = with->pressure_pa - without->pressure_pa;
+  double most = 0.0;
+  for (int i = 0; i < added.size(); ++i) {
+    if (last[static_cast<std::size_t>(i)]) {
+      EXPECT_EQ(added[i], 0.0) << "last-row panel " << i;
+    } else {
+      EXPECT_LE(added[i], 0.0) << "panel " << i;
+      most = std::min(most, added[i]);
+    }
+  }
+  std::printf("PHF 25 kn: quadratic term down to %.4g Pa; heave force %.4g kN with it, %.4g kN without\n", most,
+              with->heave_force_n / 1e3, without->heave_force_n / 1e3);
+  EXPECT_LT(most, 0.0);
 }
 
 }  // namespace

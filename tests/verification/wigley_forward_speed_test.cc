@@ -45,9 +45,10 @@ constexpr double kVolume = 0.0780;  // Journee's displacement volume, m^3
 // (nor for B33 at omega' = 2.22): the Neumann-Kelvin linearisation (uniform stream in the
 // free-surface and body conditions, Ogilvie-Tuck forces) raises A33 at speed at
 // tau = omega_e U / g > 1/4, and the memory-length study (docs/theory.md section 6) shows it is
-// not truncation. The direct force form (ForceForm::kDirect) gives A33 within 8% except +13% at
-// omega' = 4.45 but breaks the Timman-Newman symmetry of a submerged body and puts the heave
-// RAO 56% high (docs/theory.md section 5.2).
+// not truncation. The direct force form (ForceForm::kDirect; measured in session 10, after its
+// B stopped counting B_inf twice) gives A33 -1.8 .. +5.8% and B33 -6.4 .. -1.3% but breaks the
+// Timman-Newman symmetry of a submerged body and puts the heave RAO at Fn 0.3, lambda/L 1.25
+// 56% high (docs/theory.md section 5.2).
 constexpr double kForcedHeaveB33Bound = 0.15;
 constexpr double kForcedHeaveA33Bound = 0.33;
 // Wave loads, Fn 0.3, head seas, lambda/L = 1.25 .. 2.0: X3 -12.0%, -8.3%, -4.9%, -2.5%;
