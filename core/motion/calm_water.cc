@@ -115,7 +115,15 @@ absl::Status Iterate(const mesh::PanelMesh& surface, const mesh::MassProperties&
   StepRelaxation relaxation;
   for (int it = 0; it < o.max_iterations; ++it) {
     absl::StatusOr<mesh::PanelMesh> wetted = mesh::ClipAtWaterplane(surface, *att);
-    if (!wetted.ok()) return wetted.status();
+    if (!wetted.ok()) {
+      // The iteration's own attitude ran the hull's edge under (e.g. the bow below its
+      // freeboard): say so, with the clip's own reason (same code).
+      return absl::Status(wetted.status().code(),
+                          absl::StrFormat("calm water at U = %g m/s, iteration %d: the attitude reached "
+                                          "(heave %g m, trim %g deg) cannot be meshed: %s",
+                                          u, it + 1, att->heave_m, att->trim_rad * 180.0 / kPi,
+                                          wetted.status().message()));
+    }
     absl::StatusOr<Statics> st = Hydrostatic(*wetted, *att, mass, o);
     if (!st.ok()) return st.status();
     // With the transom model the flow is solved on a hydrodynamic mesh (CalmWaterOptions::
