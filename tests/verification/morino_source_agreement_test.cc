@@ -48,6 +48,7 @@
 #include "core/mesh/parametric/builtin_hull.h"
 #include "core/motion/calm_water.h"
 #include "core/motion/transom_steady_flow.h"
+#include "tests/support/wetted_builtin.h"
 
 namespace seaway::lifting {
 namespace {
@@ -122,9 +123,7 @@ TEST(MorinoSourceAgreementTest, WigleyRankineHeaveForceAgrees) {
 TEST(MorinoSourceAgreementTest, WigleySteadyForceWithTheFreeSurfaceAgrees) {
   constexpr double kG = 9.81, kRho = 1000.0;
   const double u = 0.4 * std::sqrt(kG * 1.8);
-  absl::StatusOr<mesh::BuiltinHull> hull = mesh::MakeBuiltinHull("wigley:model=classic,length=1.8,panels=200");
-  ASSERT_TRUE(hull.ok()) << hull.status();
-  absl::StatusOr<mesh::PanelMesh> wetted = mesh::ClipAtWaterplane(hull->surface, mesh::Attitude{});
+  absl::StatusOr<mesh::PanelMesh> wetted = test_support::WettedBuiltinAtRest(test_support::kClassicWigley100);
   ASSERT_TRUE(wetted.ok()) << wetted.status();
   motion::CalmWaterOptions co;
   co.density_kg_m3 = kRho;
@@ -165,9 +164,7 @@ TEST(MorinoSourceAgreementTest, WigleySteadyForceWithTheFreeSurfaceAgrees) {
 TEST(MorinoSourceAgreementTest, WigleyQuadraticPressureTermsAgree) {
   constexpr double kG = 9.81, kRho = 1000.0;
   const double u = 0.4 * std::sqrt(kG * 1.8);
-  absl::StatusOr<mesh::BuiltinHull> hull = mesh::MakeBuiltinHull("wigley:model=classic,length=1.8,panels=200");
-  ASSERT_TRUE(hull.ok()) << hull.status();
-  absl::StatusOr<mesh::PanelMesh> wetted = mesh::ClipAtWaterplane(hull->surface, mesh::Attitude{});
+  absl::StatusOr<mesh::PanelMesh> wetted = test_support::WettedBuiltinAtRest(test_support::kClassicWigley100);
   ASSERT_TRUE(wetted.ok()) << wetted.status();
   motion::CalmWaterOptions co;
   co.density_kg_m3 = kRho;

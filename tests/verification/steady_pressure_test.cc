@@ -39,6 +39,7 @@
 #include "core/mesh/parametric/builtin_hull.h"
 #include "core/motion/calm_water.h"
 #include "core/motion/transom_steady_flow.h"
+#include "tests/support/wetted_builtin.h"
 
 namespace seaway::motion {
 namespace {
@@ -76,9 +77,7 @@ TEST(SteadyPressureTest, QuadraticTermOnASphereInAUniformStream) {
 TEST(SteadyPressureTest, SourceRoutePressureFormsAgreeOnTheWigley) {
   constexpr double kG = 9.81, kRho = 1000.0;
   const double u = 0.4 * std::sqrt(kG * 1.8);
-  absl::StatusOr<mesh::BuiltinHull> hull = mesh::MakeBuiltinHull("wigley:model=classic,length=1.8,panels=200");
-  ASSERT_TRUE(hull.ok()) << hull.status();
-  absl::StatusOr<mesh::PanelMesh> wetted = mesh::ClipAtWaterplane(hull->surface, mesh::Attitude{});
+  absl::StatusOr<mesh::PanelMesh> wetted = test_support::WettedBuiltinAtRest(test_support::kClassicWigley100);
   ASSERT_TRUE(wetted.ok()) << wetted.status();
   TransomSteadyOptions so;
   so.density_kg_m3 = kRho;
