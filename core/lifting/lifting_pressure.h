@@ -18,21 +18,23 @@
 
 namespace seaway::lifting {
 
-// mu, sigma: per body panel (m^2/s, m/s). Returns Pa per body panel.
+// mu, sigma: per body panel (m^2/s, m/s). Returns Pa per body panel. With quadratic_term the
+// quadratic Bernoulli term below is added (grad phi from mu and sigma) before the last rows take
+// `last_row_pressure_pa`, so the closing condition's pressure stands there unchanged.
 Eigen::VectorXd SteadyDynamicPressure(const LiftingSurface& surface, const SurfaceGradient& gradient,
                                       const Eigen::VectorXd& mu, const Eigen::VectorXd& sigma,
                                       double speed_m_s, double density_kg_m3,
-                                      const std::vector<double>& last_row_pressure_pa = {});
+                                      const std::vector<double>& last_row_pressure_pa = {},
+                                      bool quadratic_term = false);
 
 // The quadratic term of the steady Bernoulli equation, -(rho / 2) |grad phi|^2 (Pa per panel),
 // for a perturbation potential phi about the uniform stream (the full steady dynamic pressure is
 // rho U dphi/dx - (rho / 2) |grad phi|^2). grad phi on panel i = the tangential gradient of phi
 // (SurfaceGradient; first order) + n_i dphi/dn. phi (m^2/s) and dphi_dn (m/s): per panel of
-// `mesh`, the mesh `gradient` was built on. Panels listed in `skip` get 0 (the last rows of a
-// dry transom, whose total pressure the closing condition fixes). Sizes other than the mesh's
-// panel count, or a skip index outside it, abort (a caller bug).
+// `mesh`, the mesh `gradient` was built on. Sizes other than the mesh's panel count abort (a
+// caller bug).
 Eigen::VectorXd QuadraticBernoulliPressure(const mesh::PanelMesh& mesh, const SurfaceGradient& gradient,
                                            const Eigen::VectorXd& phi, const Eigen::VectorXd& dphi_dn,
-                                           double density_kg_m3, const std::vector<int>& skip = {});
+                                           double density_kg_m3);
 
 }  // namespace seaway::lifting

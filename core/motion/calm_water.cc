@@ -250,8 +250,7 @@ absl::StatusOr<Eigen::Vector2d> CalmWaterSteadyForce(const mesh::PanelMesh& wett
     const Eigen::VectorXd phi =
         u * (t->rankine().potential(bem::SymmetryClass::kSymmetric) * r->sigma_inf.col(0) +
              r->panel_chi[0] * record.weights());
-    Eigen::VectorXd dphi_dn(wetted.panel_count());
-    for (int i = 0; i < wetted.panel_count(); ++i) dphi_dn[i] = u * wetted.geometry()[static_cast<std::size_t>(i)].normal.x();
+    const Eigen::VectorXd dphi_dn = u * t->rankine().generalized_normals().col(0);
     pressure += lifting::QuadraticBernoulliPressure(wetted, lifting::SurfaceGradient(wetted), phi, dphi_dn,
                                                     o.density_kg_m3);
   }

@@ -70,15 +70,8 @@ absl::StatusOr<TransomSteadyFlow> SolveTransomSteadyFlow(const mesh::PanelMesh& 
   const lifting::SurfaceGradient gradient(surface.body);
   TransomSteadyFlow flow;
   flow.pressure_pa = lifting::SteadyDynamicPressure(surface, gradient, x->head(n), sigma, u,
-                                                    o.density_kg_m3, last_row_pressure);
-  if (o.quadratic_pressure) {
-    std::vector<int> last_rows;  // their total pressure is the closing condition's
-    for (const lifting::TrailingEdgeStrip& strip : surface.strips) {
-      for (const lifting::WeightedPanel& w : strip.last_row) last_rows.push_back(w.panel);
-    }
-    flow.pressure_pa += lifting::QuadraticBernoulliPressure(surface.body, gradient, x->head(n), sigma,
-                                                            o.density_kg_m3, last_rows);
-  }
+                                                    o.density_kg_m3, last_row_pressure,
+                                                    o.quadratic_pressure);
   flow.wake_strength = x->tail(static_cast<int>(surface.strips.size()));
   flow.body_panels = n;
   flow.strips = static_cast<int>(surface.strips.size());
