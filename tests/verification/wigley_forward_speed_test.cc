@@ -56,6 +56,12 @@ constexpr double kForcedHeaveA33Bound = 0.33;
 constexpr double kWaveLoadBound = 0.15;
 // Heave RAO (the 15%): Fn 0.2: +4.3%, +4.7%, +2.3%; Fn 0.3: +9.2%, +3.9%, +8.7%, +5.3%.
 constexpr double kHeaveRaoBound = 0.15;
+// Pitch damping B55 at omega' = 2.22 (Journee's measured values, nearly speed independent):
+// Fn 0.2 / 0.3 / 0.4: -18.8% / -1.6% / +22.4% (the direct force form: -21.1% / -24.2% / -26.1%;
+// strip theory, the michell code quoted with the data: +46% / +78% / +145%). Bound: the largest
+// measured deviation plus about 25 % of it. The Ogilvie-Tuck B55 grows with speed through its
+// U^2 B33 / w^2 term, more slowly than strip theory's.
+constexpr double kPitchDampingBound = 0.28;
 
 struct Case {
   std::unique_ptr<InfluenceTables> tables;
@@ -126,6 +132,25 @@ TEST(WigleyForwardSpeedTest, ForcedHeaveAgainstJourneeAtFn03) {
                 row[table.Column("B33_nd")], 100 * eb);
     EXPECT_LT(std::abs(eb), kForcedHeaveB33Bound) << "omega' " << row[table.Column("omega_nd")];
     EXPECT_LT(std::abs(ea), kForcedHeaveA33Bound) << "omega' " << row[table.Column("omega_nd")];
+  }
+}
+
+TEST(WigleyForwardSpeedTest, PitchDampingAgainstJournee) {
+  const auto table = test_support::ReadReferenceTable(
+      "reference/wigley_journee1992_pitch_damping_WIII.csv", {"model"});
+  ASSERT_EQ(table.rows.size(), 3u);
+  for (const auto& row : table.rows) {
+    const double fn = row[table.Column("Fn")];
+    // The file's 'omega_nd = 2.2' is Journee's 2.22 (its header), the forced-heave grid's first point.
+    const double omega = 2.22 / std::sqrt(kL / kG);
+    absl::StatusOr<RadiationImpulseResponse> r = ComputeRadiationImpulseResponse(*CaseAt(fn).tables);
+    ASSERT_TRUE(r.ok()) << r.status();
+    const RadiationCoefficients rc = RadiationCoefficientsFromImpulse(*r, {omega}, kDefaultTaperFraction);
+    const double b55 = rc.damping[0](4, 4) / (kRho * kVolume * kL * kL) * std::sqrt(kL / kG);
+    const double e = b55 / row[table.Column("B55_nd_measured")] - 1.0;
+    std::printf("  Fn %.1f omega' 2.22 B55' %.4f (Journee %.3f, %+.1f%%; strip theory %.3f)\n", fn, b55,
+                row[table.Column("B55_nd_measured")], 100 * e, row[table.Column("B55_nd_michell_striptheory")]);
+    EXPECT_LT(std::abs(e), kPitchDampingBound) << "Fn " << fn;
   }
 }
 
