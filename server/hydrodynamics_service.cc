@@ -4,6 +4,7 @@
 
 #include "absl/strings/str_format.h"
 #include "server/hydrodynamics_conversions.h"
+#include "server/job_admission.h"
 #include "server/request_log.h"
 #include "server/status_mapping.h"
 #include "server/stored_hull.h"
@@ -54,6 +55,8 @@ grpc::Status HydrodynamicsServiceImpl::PrepareTables(
   if (!settings.ok()) return log.Done(ToGrpcStatus(settings.status()));
   absl::StatusOr<StoredHull> hull = LoadStoredHull(*hulls_, settings->hull_id);
   if (!hull.ok()) return log.Done(ToGrpcStatus(hull.status()));
+  absl::StatusOr<JobGate::Ticket> worker = AdmitJob(gate_, "table preparation", context);
+  if (!worker.ok()) return log.Done(ToGrpcStatus(worker.status()));
   absl::StatusOr<PreparedTables> prepared =
       tables_->Prepare(*hull, *settings, ProgressWriter(context, writer));
   if (!prepared.ok()) return log.Done(ToGrpcStatus(prepared.status()));
@@ -67,6 +70,8 @@ grpc::Status HydrodynamicsServiceImpl::ComputeCoefficients(
     grpc::ServerContext* context, const v1::ComputeCoefficientsRequest* request,
     grpc::ServerWriter<v1::ComputeCoefficientsResponse>* writer) {
   RequestLog log("ComputeCoefficients", context);
+  absl::StatusOr<JobGate::Ticket> worker = AdmitJob(gate_, "coefficients", context);
+  if (!worker.ok()) return log.Done(ToGrpcStatus(worker.status()));
   absl::StatusOr<v1::Coefficients> result =
       coefficients_->Compute(*request, ProgressWriter(context, writer));
   if (!result.ok()) return log.Done(ToGrpcStatus(result.status()));

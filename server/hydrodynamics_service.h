@@ -5,6 +5,7 @@
 
 #include "seaway/v1/hydrodynamics_service.grpc.pb.h"
 #include "server/coefficient_calculator.h"
+#include "server/job_gate.h"
 #include "server/table_registry.h"
 #include "storage/hull_store.h"
 
@@ -12,9 +13,11 @@ namespace seaway::server {
 
 class HydrodynamicsServiceImpl final : public v1::HydrodynamicsService::Service {
  public:
+  // With `gate`, PrepareTables and ComputeCoefficients each take a worker from it first
+  // (job_gate.h), also when the tables are already in memory.
   HydrodynamicsServiceImpl(storage::HullStore* hulls, TableRegistry* tables,
-                           CoefficientCalculator* coefficients)
-      : hulls_(hulls), tables_(tables), coefficients_(coefficients) {}
+                           CoefficientCalculator* coefficients, JobGate* gate = nullptr)
+      : hulls_(hulls), tables_(tables), coefficients_(coefficients), gate_(gate) {}
 
   grpc::Status PrepareTables(grpc::ServerContext* context, const v1::PrepareTablesRequest* request,
                              grpc::ServerWriter<v1::PrepareTablesResponse>* writer) override;
@@ -26,6 +29,7 @@ class HydrodynamicsServiceImpl final : public v1::HydrodynamicsService::Service 
   storage::HullStore* hulls_;
   TableRegistry* tables_;
   CoefficientCalculator* coefficients_;
+  JobGate* gate_;
 };
 
 }  // namespace seaway::server

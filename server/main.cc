@@ -1,6 +1,7 @@
 // seaway-server: serves the Seaway API until SIGTERM or SIGINT.
 #include <grpcpp/grpcpp.h>
 #include <grpcpp/health_check_service_interface.h>
+#include <grpcpp/resource_quota.h>
 #include <signal.h>
 
 #include <chrono>
@@ -20,6 +21,7 @@
 #include "server/core_run_executor.h"
 #include "server/hull_service.h"
 #include "server/hydrodynamics_service.h"
+#include "server/job_gate.h"
 #include "server/request_log.h"
 #include "server/run_coordinator.h"
 #include "server/run_service.h"
@@ -31,6 +33,9 @@
 #include "storage/table_store.h"
 
 namespace {
+
+// Threads of the gRPC server beyond the heavy jobs' (queries, health checks, refusals).
+constexpr int kLightCallThreads = 64;
 
 int Fail(const std::string& message) {
   std::fprintf(stderr, "seaway-server: error: %s\n", message.c_str());
@@ -88,7 +93,9 @@ int main(int argc, char** argv) {
   seaway::storage::TableStore table_store(database->get());
   TableRegistry tables(&table_store, options->data_dir, TableRegistryOptions{});
   CoefficientCalculator coefficients(&store, &tables);
-  HydrodynamicsServiceImpl hydrodynamics_service(&store, &tables, &coefficients);
+  // Heavy work passes one bounded gate (job_gate.h).
+  JobGate jobs(options->jobs);
+  HydrodynamicsServiceImpl hydrodynamics_service(&store, &tables, &coefficients, &jobs);
   // Calm-water attitudes: converged results recorded in the same database.
   seaway::storage::CalmWaterStore calm_water_store(database->get());
   CoreCalmWaterSolver calm_water_solver;
@@ -97,8 +104,8 @@ int main(int argc, char** argv) {
   // attitude take it from (or compute it into) the calm-water store.
   seaway::storage::RunStore run_store(database->get());
   CoreRunExecutor run_executor(&tables);
-  RunCoordinator runs(&store, &run_store, &run_executor, &calm_water);
-  RunServiceImpl run_service(&runs, &calm_water);
+  RunCoordinator runs(&store, &run_store, &run_executor, &calm_water, &jobs);
+  RunServiceImpl run_service(&runs, &calm_water, &jobs);
 
   grpc::EnableDefaultHealthCheckService(true);
   grpc::ServerBuilder builder;
@@ -107,6 +114,11 @@ int main(int argc, char** argv) {
   // share its traffic (and its clients) with the first.
   builder.AddChannelArgument(GRPC_ARG_ALLOW_REUSEPORT, 0);
   builder.AddListeningPort(options->listen, grpc::InsecureServerCredentials(), &port);
+  // The synchronous server's threads: every worker and queued job holds one, plus room for the
+  // light calls (queries, health); beyond that gRPC itself answers RESOURCE_EXHAUSTED.
+  grpc::ResourceQuota quota("seaway-server");
+  quota.SetMaxThreads(options->jobs.workers + options->jobs.queue + kLightCallThreads);
+  builder.SetResourceQuota(quota);
   builder.SetMaxReceiveMessageSize(static_cast<int>(options->limits.max_mesh_bytes + (1 << 20)));
   builder.RegisterService(&hull_service);
   builder.RegisterService(&hydrodynamics_service);
@@ -123,8 +135,9 @@ int main(int argc, char** argv) {
     }
   }
   const std::string host = options->listen.substr(0, options->listen.rfind(':'));
-  LogLine(absl::StrFormat("listening on %s:%d, data %s (schema v%d)", host, port, db_path,
-                          (*database)->schema_version()));
+  LogLine(absl::StrFormat("listening on %s:%d, data %s (schema v%d), workers %d, queue %d", host,
+                          port, db_path, (*database)->schema_version(), options->jobs.workers,
+                          options->jobs.queue));
   if (!IsLoopback(options->listen)) {
     LogLine("warning: listening beyond loopback without TLS or authentication");
   }

@@ -282,6 +282,12 @@ absl::Status RunCoordinator::Run(const v1::RunRequest& request, RunStream& strea
   absl::StatusOr<std::optional<storage::RunRecordRow>> stored = runs_->Find(id);
   if (!stored.ok()) return stored.status();
   if (stored->has_value()) return Replay(**stored, stream);
+  JobGate::Ticket worker;
+  if (gate_ != nullptr) {
+    absl::StatusOr<JobGate::Ticket> t = gate_->Acquire("run", [&stream] { return stream.Cancelled(); });
+    if (!t.ok()) return t.status();
+    worker = *std::move(t);
+  }
   // The sea against the time step, before the executor (and so the header) is reached.
   absl::StatusOr<RunSea> sea = RunWaveComponents(*spec, hull->environment.gravity_m_s2);
   if (!sea.ok()) return sea.status();

@@ -26,6 +26,7 @@
 #include "seaway/v1/run_analysis.pb.h"
 #include "seaway/v1/runs.pb.h"
 #include "server/calm_water_coordinator.h"
+#include "server/job_gate.h"
 #include "server/run_executor.h"
 #include "server/run_record.h"
 #include "storage/hull_store.h"
@@ -49,10 +50,13 @@ class RunStream {
 class RunCoordinator {
  public:
   // All pointers must outlive the coordinator. Without `calm_water`, CALM_WATER runs are
-  // FAILED_PRECONDITION.
+  // FAILED_PRECONDITION. With `gate`, a run that computes (not a stored one) first takes a
+  // worker from it (job_gate.h: RESOURCE_EXHAUSTED when the queue is full, CANCELLED when the
+  // client leaves while queued); the calm-water attitude of a CALM_WATER run is resolved under
+  // the same worker.
   RunCoordinator(storage::HullStore* hulls, storage::RunStore* runs, RunExecutor* executor,
-                 CalmWaterCoordinator* calm_water = nullptr)
-      : hulls_(hulls), runs_(runs), executor_(executor), calm_water_(calm_water) {}
+                 CalmWaterCoordinator* calm_water = nullptr, JobGate* gate = nullptr)
+      : hulls_(hulls), runs_(runs), executor_(executor), calm_water_(calm_water), gate_(gate) {}
 
   // OK once the statistics were written. Errors: INVALID_ARGUMENT (field, value, range),
   // NOT_FOUND (hull), CANCELLED (the client went away; nothing stored), the executor's errors,
@@ -80,6 +84,7 @@ class RunCoordinator {
   storage::RunStore* runs_;
   RunExecutor* executor_;
   CalmWaterCoordinator* calm_water_;
+  JobGate* gate_;
 };
 
 }  // namespace seaway::server

@@ -4,6 +4,7 @@
 #include <utility>
 
 #include "absl/strings/str_format.h"
+#include "server/job_admission.h"
 #include "server/request_log.h"
 #include "server/status_mapping.h"
 
@@ -65,6 +66,8 @@ grpc::Status RunServiceImpl::CalmWater(grpc::ServerContext* context,
                                        const v1::CalmWaterRequest* request,
                                        grpc::ServerWriter<v1::CalmWaterResponse>* writer) {
   RequestLog log("CalmWater", context);
+  absl::StatusOr<JobGate::Ticket> worker = AdmitJob(gate_, "calm water", context);
+  if (!worker.ok()) return log.Done(ToGrpcStatus(worker.status()));
   GrpcCalmWaterStream stream(context, writer);
   const absl::Status status = calm_water_->Run(*request, stream);
   return log.Done(ToGrpcStatus(status), stream.Detail());

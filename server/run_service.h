@@ -5,14 +5,17 @@
 
 #include "seaway/v1/run_service.grpc.pb.h"
 #include "server/calm_water_coordinator.h"
+#include "server/job_gate.h"
 #include "server/run_coordinator.h"
 
 namespace seaway::server {
 
 class RunServiceImpl final : public v1::RunService::Service {
  public:
-  RunServiceImpl(RunCoordinator* runs, CalmWaterCoordinator* calm_water)
-      : runs_(runs), calm_water_(calm_water) {}
+  // With `gate`, CalmWater takes a worker from it first (job_gate.h), also when every speed is
+  // stored; Run leaves that to the coordinator (stored runs need none).
+  RunServiceImpl(RunCoordinator* runs, CalmWaterCoordinator* calm_water, JobGate* gate = nullptr)
+      : runs_(runs), calm_water_(calm_water), gate_(gate) {}
 
   grpc::Status Run(grpc::ServerContext* context, const v1::RunRequest* request,
                    grpc::ServerWriter<v1::RunResponse>* writer) override;
@@ -28,6 +31,7 @@ class RunServiceImpl final : public v1::RunService::Service {
  private:
   RunCoordinator* runs_;
   CalmWaterCoordinator* calm_water_;
+  JobGate* gate_;
 };
 
 }  // namespace seaway::server

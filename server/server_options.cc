@@ -21,7 +21,8 @@ absl::StatusOr<std::int64_t> ParseInt(const std::string& flag, const std::string
 
 std::string ServerUsage() {
   return R"(usage: seaway-server [--listen HOST:PORT] [--data-dir DIR] [--port-file FILE]
-                     [--max-mesh-mib N] [--max-panels N]
+                     [--max-mesh-mib N] [--max-panels N] [--workers N] [--queue N]
+                     [--retry-after-s N]
 
 Serves Seaway's gRPC API (seaway.v1.HullService and grpc.health.v1.Health).
   --listen HOST:PORT  address to listen on (default 127.0.0.1:50051; port 0 = any free port).
@@ -30,6 +31,11 @@ Serves Seaway's gRPC API (seaway.v1.HullService and grpc.health.v1.Health).
   --port-file FILE    write the bound port number to FILE once serving
   --max-mesh-mib N    largest uploaded mesh file, MiB (default 64, 1..1024)
   --max-panels N      most panels in a wetted mesh (default 200000, 8..2000000)
+  --workers N         heavy jobs (table builds, computed runs, calm water, coefficients) run
+                      at once (default 2, 1..1024); stored results are served without one
+  --queue N           heavy jobs that may wait for a worker (default 16, 0..100000); beyond
+                      that a request gets RESOURCE_EXHAUSTED with a retry hint
+  --retry-after-s N   the retry hint, s (default 10, 1..3600)
 Stops cleanly on SIGTERM or SIGINT; everything stored is kept across restarts.
 )";
 }
@@ -71,6 +77,18 @@ absl::StatusOr<ServerOptions> ParseServerOptions(const std::vector<std::string>&
       auto panels = ParseInt(flag, value, 8, 2000000);
       if (!panels.ok()) return panels.status();
       options.limits.max_panels = static_cast<int>(*panels);
+    } else if (flag == "--workers") {
+      auto n = ParseInt(flag, value, 1, 1024);
+      if (!n.ok()) return n.status();
+      options.jobs.workers = static_cast<int>(*n);
+    } else if (flag == "--queue") {
+      auto n = ParseInt(flag, value, 0, 100000);
+      if (!n.ok()) return n.status();
+      options.jobs.queue = static_cast<int>(*n);
+    } else if (flag == "--retry-after-s") {
+      auto n = ParseInt(flag, value, 1, 3600);
+      if (!n.ok()) return n.status();
+      options.jobs.retry_after_s = static_cast<int>(*n);
     } else {
       return absl::InvalidArgumentError(
           absl::StrFormat("unknown flag '%s' (see seaway-server --help)", flag));

@@ -7,6 +7,7 @@
 
 #include "absl/status/statusor.h"
 #include "server/hull_registry.h"
+#include "server/job_gate.h"
 
 namespace seaway::server {
 
@@ -15,6 +16,7 @@ struct ServerOptions {
   std::string data_dir = "seaway-data";    // holds seaway.sqlite (created if absent)
   std::string port_file;                   // if set, the bound port is written there
   HullLimits limits;
+  JobGateOptions jobs;  // --workers, --queue, --retry-after-s
   bool help = false;
 };
 

@@ -11,11 +11,13 @@ fail() {
   exit 1
 }
 
-# start_server DATA_DIR: starts the server, waits until it answers health checks.
+# start_server DATA_DIR [FLAG...]: starts the server (with the extra flags), waits until it
+# answers health checks.
 start_server() {
   local data_dir=$1
+  shift
   rm -f "$WORK/port"
-  "$SERVER_BIN" --listen 127.0.0.1:0 --data-dir "$data_dir" --port-file "$WORK/port" \
+  "$SERVER_BIN" --listen 127.0.0.1:0 --data-dir "$data_dir" --port-file "$WORK/port" "$@" \
     >>"$WORK/server.log" 2>&1 &
   SERVER_PID=$!
   for _ in $(seq 1 100); do
