@@ -22,6 +22,10 @@
 #include "server/hull_service.h"
 #include "server/hydrodynamics_service.h"
 #include "server/job_gate.h"
+#include "server/metrics.h"
+#include "server/metrics_http.h"
+#include "server/metrics_interceptor.h"
+#include "server/server_metrics.h"
 #include "server/request_log.h"
 #include "server/run_coordinator.h"
 #include "server/run_service.h"
@@ -91,7 +95,9 @@ int main(int argc, char** argv) {
   HullServiceImpl hull_service(&registry);
   // Influence tables under <data-dir>/tables/, recorded in the same database.
   seaway::storage::TableStore table_store(database->get());
-  TableRegistry tables(&table_store, options->data_dir, TableRegistryOptions{});
+  TableRegistryOptions table_options;
+  table_options.memory_budget_bytes = options->table_memory_bytes;
+  TableRegistry tables(&table_store, options->data_dir, table_options);
   CoefficientCalculator coefficients(&store, &tables);
   // Heavy work passes one bounded gate (job_gate.h).
   JobGate jobs(options->jobs);
@@ -107,8 +113,14 @@ int main(int argc, char** argv) {
   RunCoordinator runs(&store, &run_store, &run_executor, &calm_water, &jobs);
   RunServiceImpl run_service(&runs, &calm_water, &jobs);
 
+  Metrics metrics;
+  RegisterServerMetrics(&metrics, &jobs, &tables, &runs);
+
   grpc::EnableDefaultHealthCheckService(true);
   grpc::ServerBuilder builder;
+  std::vector<std::unique_ptr<grpc::experimental::ServerInterceptorFactoryInterface>> interceptors;
+  interceptors.push_back(MakeMetricsInterceptorFactory(&metrics));
+  builder.experimental().SetInterceptorCreators(std::move(interceptors));
   int port = 0;
   // Without this gRPC sets SO_REUSEPORT, and a second server on the same port would silently
   // share its traffic (and its clients) with the first.
@@ -132,6 +144,24 @@ int main(int argc, char** argv) {
     if (absl::Status s = WritePortFile(options->port_file, port); !s.ok()) {
       server->Shutdown();
       return Fail(std::string(s.message()));
+    }
+  }
+  std::unique_ptr<MetricsHttpServer> metrics_page;
+  if (!options->metrics_listen.empty()) {
+    absl::StatusOr<std::unique_ptr<MetricsHttpServer>> page =
+        MetricsHttpServer::Start(options->metrics_listen, [&metrics] { return metrics.Render(); });
+    if (!page.ok()) {
+      server->Shutdown();
+      return Fail(std::string(page.status().message()));
+    }
+    metrics_page = *std::move(page);
+    const std::string mhost = options->metrics_listen.substr(0, options->metrics_listen.rfind(':'));
+    LogLine(absl::StrFormat("metrics on http://%s:%d/metrics", mhost, metrics_page->port()));
+    if (!options->metrics_port_file.empty()) {
+      if (absl::Status s = WritePortFile(options->metrics_port_file, metrics_page->port()); !s.ok()) {
+        server->Shutdown();
+        return Fail(std::string(s.message()));
+      }
     }
   }
   const std::string host = options->listen.substr(0, options->listen.rfind(':'));

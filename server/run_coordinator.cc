@@ -281,7 +281,10 @@ absl::Status RunCoordinator::Run(const v1::RunRequest& request, RunStream& strea
 
   absl::StatusOr<std::optional<storage::RunRecordRow>> stored = runs_->Find(id);
   if (!stored.ok()) return stored.status();
-  if (stored->has_value()) return Replay(**stored, stream);
+  if (stored->has_value()) {
+    ++replayed_;
+    return Replay(**stored, stream);
+  }
   JobGate::Ticket worker;
   if (gate_ != nullptr) {
     absl::StatusOr<JobGate::Ticket> t = gate_->Acquire("run", [&stream] { return stream.Cancelled(); });
@@ -326,6 +329,7 @@ absl::Status RunCoordinator::Run(const v1::RunRequest& request, RunStream& strea
         "the run could not be stored (%s); an identical request will compute it again",
         inserted.status().message()));
   }
+  ++computed_;
   if (!stream.Write(last)) return ClientGone();
   return absl::OkStatus();
 }

@@ -19,6 +19,8 @@
 // and nothing runs. Roll or yaw free at a non-zero trim: INVALID_ARGUMENT (stored_hull.h). The
 // header and the stored run carry the attitude used.
 
+#include <atomic>
+#include <cstdint>
 #include <string>
 
 #include "absl/status/status.h"
@@ -71,6 +73,10 @@ class RunCoordinator {
   // AnalyseDecodedRun; DATA_LOSS for a damaged stored run.
   absl::StatusOr<v1::AnalyseRunResponse> Analyse(const v1::AnalyseRunRequest& request);
 
+  // Runs answered from the store (cache hits) and runs computed to the end, since start.
+  std::int64_t replayed() const { return replayed_.load(); }
+  std::int64_t computed() const { return computed_.load(); }
+
  private:
   // The stored run `run_id` (full id or unique prefix) into *row, decoded. INVALID_ARGUMENT for
   // an empty id, the store's errors, DATA_LOSS for a damaged record.
@@ -85,6 +91,8 @@ class RunCoordinator {
   RunExecutor* executor_;
   CalmWaterCoordinator* calm_water_;
   JobGate* gate_;
+  std::atomic<std::int64_t> replayed_{0};
+  std::atomic<std::int64_t> computed_{0};
 };
 
 }  // namespace seaway::server

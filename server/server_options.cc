@@ -22,7 +22,8 @@ absl::StatusOr<std::int64_t> ParseInt(const std::string& flag, const std::string
 std::string ServerUsage() {
   return R"(usage: seaway-server [--listen HOST:PORT] [--data-dir DIR] [--port-file FILE]
                      [--max-mesh-mib N] [--max-panels N] [--workers N] [--queue N]
-                     [--retry-after-s N]
+                     [--retry-after-s N] [--table-memory-gib N]
+                     [--metrics-listen HOST:PORT] [--metrics-port-file FILE]
 
 Serves Seaway's gRPC API (seaway.v1.HullService and grpc.health.v1.Health).
   --listen HOST:PORT  address to listen on (default 127.0.0.1:50051; port 0 = any free port).
@@ -36,6 +37,11 @@ Serves Seaway's gRPC API (seaway.v1.HullService and grpc.health.v1.Health).
   --queue N           heavy jobs that may wait for a worker (default 16, 0..100000); beyond
                       that a request gets RESOURCE_EXHAUSTED with a retry hint
   --retry-after-s N   the retry hint, s (default 10, 1..3600)
+  --table-memory-gib N  influence tables held in memory, GiB (default 16, 1..4096); beyond it
+                      the least recently used leave and are mapped from their files again
+  --metrics-listen HOST:PORT  serve Prometheus metrics (GET /metrics) over plain HTTP there
+                      (default: none; port 0 = any free port)
+  --metrics-port-file FILE    write the metrics page's bound port number to FILE
 Stops cleanly on SIGTERM or SIGINT; everything stored is kept across restarts.
 )";
 }
@@ -77,6 +83,21 @@ absl::StatusOr<ServerOptions> ParseServerOptions(const std::vector<std::string>&
       auto panels = ParseInt(flag, value, 8, 2000000);
       if (!panels.ok()) return panels.status();
       options.limits.max_panels = static_cast<int>(*panels);
+    } else if (flag == "--table-memory-gib") {
+      auto gib = ParseInt(flag, value, 1, 4096);
+      if (!gib.ok()) return gib.status();
+      options.table_memory_bytes = static_cast<std::size_t>(*gib) << 30;
+    } else if (flag == "--metrics-listen") {
+      const std::size_t colon = value.rfind(':');
+      if (colon == std::string::npos || colon == 0) {
+        return absl::InvalidArgumentError(
+            absl::StrFormat("--metrics-listen = '%s': expected HOST:PORT", value));
+      }
+      auto port = ParseInt("--metrics-listen port", value.substr(colon + 1), 0, 65535);
+      if (!port.ok()) return port.status();
+      options.metrics_listen = value;
+    } else if (flag == "--metrics-port-file") {
+      options.metrics_port_file = value;
     } else if (flag == "--workers") {
       auto n = ParseInt(flag, value, 1, 1024);
       if (!n.ok()) return n.status();

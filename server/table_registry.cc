@@ -78,6 +78,42 @@ std::size_t TableRegistry::size() const {
   return entries_.size();
 }
 
+TableRegistryCounts TableRegistry::counts() const {
+  absl::MutexLock lock(&entries_mutex_);
+  TableRegistryCounts c = counts_;
+  c.in_memory = static_cast<int>(entries_.size());
+  c.bytes_in_memory = 0;
+  for (const auto& [text, e] : entries_) c.bytes_in_memory += e->bytes;
+  return c;
+}
+
+void TableRegistry::Account(const std::string& text, const std::shared_ptr<Entry>& entry,
+                            const absl::StatusOr<PreparedTables>& result) {
+  absl::MutexLock lock(&entries_mutex_);
+  if (!result.ok()) return;
+  switch (result->origin) {
+    case TableOrigin::kAlreadyBuilt: ++counts_.served_from_memory; break;
+    case TableOrigin::kLoadedFromFile: ++counts_.loaded_from_file; break;
+    case TableOrigin::kNewlyBuilt: ++counts_.built; break;
+  }
+  entry->bytes = result->tables->memory_bytes();
+  entry->evictable = result->file_bytes > 0 && result->tables->mapped();
+  entry->last_used = ++use_clock_;
+  std::size_t held = 0;
+  for (const auto& [t, e] : entries_) held += e->bytes;
+  while (held > options_.memory_budget_bytes) {
+    auto oldest = entries_.end();
+    for (auto it = entries_.begin(); it != entries_.end(); ++it) {
+      if (it->first == text || !it->second->evictable) continue;
+      if (oldest == entries_.end() || it->second->last_used < oldest->second->last_used) oldest = it;
+    }
+    if (oldest == entries_.end()) break;  // nothing left that may go
+    held -= oldest->second->bytes;
+    ++counts_.evicted;
+    entries_.erase(oldest);
+  }
+}
+
 std::string TableRegistry::FullPath(const TableKey& key) const {
   return (std::filesystem::path(data_dir_) / key.FileName()).string();
 }
@@ -127,6 +163,7 @@ absl::StatusOr<PreparedTables> TableRegistry::Prepare(const StoredHull& hull,
     if (result.ok() && was_done) result->origin = TableOrigin::kAlreadyBuilt;
   }
   if (result.ok()) result->request_seconds = absl::ToDoubleSeconds(absl::Now() - start);
+  Account(text, entry, result);
   return result;
 }
 

@@ -13,6 +13,12 @@
 // (each uses every core). Built tables are written, then mapped back from the file, so memory
 // holds page cache rather than a private copy.
 //
+// Memory budget: when the tables held exceed options.memory_budget_bytes, the least recently
+// prepared ones that came from (or were written to) a file leave the registry; whoever still
+// holds them keeps them alive (shared_ptr), and the next Prepare of such a key maps the file
+// again (kLoadedFromFile). Tables that could not be written are never evicted, and the tables
+// just prepared stay even when they alone exceed the budget.
+//
 // Reference point of the rotational modes: the mesh origin (on the calm waterplane). Thread-safe.
 
 #include <cstddef>
@@ -57,6 +63,17 @@ struct PreparedTables {
 struct TableRegistryOptions {
   int threads = 0;                                     // build threads, 0 = hardware concurrency
   std::size_t max_table_bytes = std::size_t{8} << 30;  // bem::InfluenceTableOptions::max_bytes
+  std::size_t memory_budget_bytes = std::size_t{16} << 30;  // tables held (see above)
+};
+
+// For the metrics page.
+struct TableRegistryCounts {
+  int in_memory = 0;                // keys held (built, loaded or being prepared)
+  std::size_t bytes_in_memory = 0;  // their memory tables, bytes
+  std::int64_t served_from_memory = 0;
+  std::int64_t loaded_from_file = 0;
+  std::int64_t built = 0;
+  std::int64_t evicted = 0;
 };
 
 // Called on the calling thread of Prepare with the progress of the load or build; return false
@@ -79,9 +96,14 @@ class TableRegistry {
   bem::InfluenceTableOptions CoreOptions(const StoredHull& hull, const TableKey& key) const;
   // Tables held in memory.
   std::size_t size() const;
+  TableRegistryCounts counts() const;
 
  private:
   struct Entry {
+    // Guarded by the registry's entries_mutex_ (set once the result is known):
+    std::size_t bytes = 0;        // memory tables held
+    bool evictable = false;       // ok and backed by a file
+    std::int64_t last_used = 0;   // use_clock_ at the latest Prepare
     BuildProgress progress;
     absl::Mutex mutex;
     bool done ABSL_GUARDED_BY(mutex) = false;
@@ -95,12 +117,18 @@ class TableRegistry {
                                        const TableProgressSink& progress);
   absl::StatusOr<PreparedTables> WaitFor(Entry& entry, const TableProgressSink& progress);
   std::string FullPath(const TableKey& key) const;
+  // Counts the prepare's origin, marks `text` used, and evicts least recently used entries
+  // (never `text`) while over the budget.
+  void Account(const std::string& text, const std::shared_ptr<Entry>& entry,
+               const absl::StatusOr<PreparedTables>& result);
 
   storage::TableStore* records_;
   const std::string data_dir_;
   const TableRegistryOptions options_;
   mutable absl::Mutex entries_mutex_;
   std::map<std::string, std::shared_ptr<Entry>> entries_ ABSL_GUARDED_BY(entries_mutex_);
+  std::int64_t use_clock_ ABSL_GUARDED_BY(entries_mutex_) = 0;
+  TableRegistryCounts counts_ ABSL_GUARDED_BY(entries_mutex_);
   absl::Mutex build_mutex_;  // held during a build: one build at a time
 };
 

@@ -173,6 +173,45 @@ TEST_F(TableRegistryTest, ConcurrentRequestsShareOneBuild) {
   EXPECT_GE(second_progress, 1);                               // and relayed its progress
 }
 
+TEST_F(TableRegistryTest, OverTheMemoryBudgetTheLeastRecentlyUsedLeaveAndComeBackFromTheirFiles) {
+  TableRegistryOptions options;
+  options.memory_budget_bytes = 1;  // every set is over it: only the latest one stays
+  auto registry = NewRegistry(options);
+  TableRequest other = request_;
+  other.speed_m_s = 0.75;
+  auto a = registry->Prepare(hull_, request_);
+  ASSERT_TRUE(a.ok()) << a.status();
+  EXPECT_EQ(registry->size(), 1u);  // alone over the budget, it stays
+  auto b = registry->Prepare(hull_, other);
+  ASSERT_TRUE(b.ok()) << b.status();
+  EXPECT_EQ(registry->size(), 1u);  // a left
+  EXPECT_EQ(b->origin, TableOrigin::kNewlyBuilt);
+  EXPECT_TRUE(a->tables->mapped());  // the caller's copy is still alive and usable
+  EXPECT_EQ(a->tables->options().lags, 3);
+  auto a_again = registry->Prepare(hull_, request_);
+  ASSERT_TRUE(a_again.ok()) << a_again.status();
+  EXPECT_EQ(a_again->origin, TableOrigin::kLoadedFromFile);
+  const TableRegistryCounts c = registry->counts();
+  EXPECT_EQ(c.built, 2);
+  EXPECT_EQ(c.loaded_from_file, 1);
+  EXPECT_EQ(c.evicted, 2);
+  EXPECT_EQ(c.in_memory, 1);
+  EXPECT_EQ(c.bytes_in_memory, a_again->tables->memory_bytes());
+  EXPECT_GT(c.bytes_in_memory, 0u);
+
+  // Within a budget that holds both, both stay and a repeat is served from memory.
+  TableRegistryOptions roomy;
+  auto r2 = NewRegistry(roomy);
+  ASSERT_TRUE(r2->Prepare(hull_, request_).ok());
+  ASSERT_TRUE(r2->Prepare(hull_, other).ok());
+  auto again = r2->Prepare(hull_, request_);
+  ASSERT_TRUE(again.ok());
+  EXPECT_EQ(again->origin, TableOrigin::kAlreadyBuilt);
+  EXPECT_EQ(r2->size(), 2u);
+  EXPECT_EQ(r2->counts().served_from_memory, 1);
+  EXPECT_EQ(r2->counts().evicted, 0);
+}
+
 TEST_F(TableRegistryTest, FailedBuildReturnsTheCoreStatusAndIsNotKept) {
   TableRegistryOptions tiny;
   tiny.max_table_bytes = 1;
