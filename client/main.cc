@@ -11,6 +11,7 @@
 #include "absl/strings/str_format.h"
 #include "client/calm_water_commands.h"
 #include "client/cli_args.h"
+#include "client/client_channel.h"
 #include "client/hull_commands.h"
 #include "client/hydrodynamics_commands.h"
 #include "client/run_commands.h"
@@ -43,7 +44,9 @@ int main(int argc, char** argv) {
       // runs peaks, runs spectrum
       "--channel", "--segment",
       // hull add
-      "--transom", "--transom-model"};
+      "--transom", "--transom-model",
+      // channel security (client_channel.h)
+      "--tls-ca", "--tls-cert", "--tls-key", "--token-file"};
   const std::set<std::string> switch_flags = {"--json", "--help", "-h", "--linear-fk"};
   const std::set<std::string> repeatable_flags = {"--heading", "--point", "--damping",
                                                   "--channel"};
@@ -78,8 +81,13 @@ int main(int argc, char** argv) {
   grpc::ChannelArguments channel_args;
   channel_args.SetMaxReceiveMessageSize(kMaxMessageBytes);
   channel_args.SetMaxSendMessageSize(kMaxMessageBytes);
-  context.channel =
-      grpc::CreateCustomChannel(context.server, grpc::InsecureChannelCredentials(), channel_args);
+  absl::StatusOr<ChannelSecurity> security = ChannelSecurityFromArgs(*args);
+  if (!security.ok()) {
+    std::fprintf(stderr, "seaway: %.*s\n", static_cast<int>(security.status().message().size()),
+                 security.status().message().data());
+    return kExitUsage;
+  }
+  context.channel = MakeChannel(context.server, *security, channel_args);
 
   ParsedArgs rest = *args;
   const std::string command = rest.positional.front();

@@ -3,10 +3,15 @@
 namespace seaway::client {
 
 std::string MainUsage() {
-  return R"(usage: seaway [--server HOST:PORT] [--json] [--timeout SECONDS] COMMAND ...
+  return R"(usage: seaway [--server HOST:PORT] [--json] [--timeout SECONDS]
+              [--tls-ca FILE [--tls-cert FILE --tls-key FILE]] [--token-file FILE] COMMAND ...
 
 Client of seaway-server. The server address comes from --server, else $SEAWAY_SERVER,
 else 127.0.0.1:50051. --json prints machine-readable JSON instead of tables.
+Security (else $SEAWAY_TLS_CA, $SEAWAY_TLS_CERT, $SEAWAY_TLS_KEY, $SEAWAY_TOKEN_FILE):
+  --tls-ca FILE       connect with TLS, verifying the server against these PEM CAs
+  --tls-cert FILE, --tls-key FILE  present this client certificate (mutual TLS)
+  --token-file FILE   send the bearer token in FILE with every call
 
 Commands:
   hull add NAME (--mesh FILE [--format gdf|nemoh|stl] [--scale S] | --builtin SPEC)

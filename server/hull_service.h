@@ -3,13 +3,16 @@
 // logs one line per request. No logic lives here.
 
 #include "seaway/v1/hull_service.grpc.pb.h"
+#include "server/call_auth.h"
 #include "server/hull_registry.h"
 
 namespace seaway::server {
 
 class HullServiceImpl final : public v1::HullService::Service {
  public:
-  explicit HullServiceImpl(HullRegistry* registry) : registry_(registry) {}
+  // With `auth`, every call is checked against it first (call_auth.h).
+  explicit HullServiceImpl(HullRegistry* registry, const CallAuthorizer* auth = nullptr)
+      : registry_(registry), auth_(auth) {}
 
   grpc::Status RegisterHull(grpc::ServerContext* context, const v1::RegisterHullRequest* request,
                             v1::RegisterHullResponse* response) override;
@@ -24,6 +27,7 @@ class HullServiceImpl final : public v1::HullService::Service {
 
  private:
   HullRegistry* registry_;
+  const CallAuthorizer* auth_;
 };
 
 }  // namespace seaway::server

@@ -5,6 +5,7 @@
 #include "absl/strings/str_format.h"
 #include "server/hydrodynamics_conversions.h"
 #include "server/job_admission.h"
+#include "server/call_auth.h"
 #include "server/request_log.h"
 #include "server/status_mapping.h"
 #include "server/stored_hull.h"
@@ -51,6 +52,7 @@ grpc::Status HydrodynamicsServiceImpl::PrepareTables(
     grpc::ServerContext* context, const v1::PrepareTablesRequest* request,
     grpc::ServerWriter<v1::PrepareTablesResponse>* writer) {
   RequestLog log("PrepareTables", context);
+  if (grpc::Status a = Authorize(auth_, *context); !a.ok()) return log.Done(a);
   absl::StatusOr<TableRequest> settings = ValidateTableSettings(request->tables());
   if (!settings.ok()) return log.Done(ToGrpcStatus(settings.status()));
   absl::StatusOr<StoredHull> hull = LoadStoredHull(*hulls_, settings->hull_id);
@@ -70,6 +72,7 @@ grpc::Status HydrodynamicsServiceImpl::ComputeCoefficients(
     grpc::ServerContext* context, const v1::ComputeCoefficientsRequest* request,
     grpc::ServerWriter<v1::ComputeCoefficientsResponse>* writer) {
   RequestLog log("ComputeCoefficients", context);
+  if (grpc::Status a = Authorize(auth_, *context); !a.ok()) return log.Done(a);
   absl::StatusOr<JobGate::Ticket> worker = AdmitJob(gate_, "coefficients", context);
   if (!worker.ok()) return log.Done(ToGrpcStatus(worker.status()));
   absl::StatusOr<v1::Coefficients> result =

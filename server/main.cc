@@ -21,7 +21,9 @@
 #include "server/core_run_executor.h"
 #include "server/hull_service.h"
 #include "server/hydrodynamics_service.h"
+#include "server/call_auth.h"
 #include "server/job_gate.h"
+#include "server/server_credentials.h"
 #include "server/metrics.h"
 #include "server/metrics_http.h"
 #include "server/metrics_interceptor.h"
@@ -44,12 +46,6 @@ constexpr int kLightCallThreads = 64;
 int Fail(const std::string& message) {
   std::fprintf(stderr, "seaway-server: error: %s\n", message.c_str());
   return 1;
-}
-
-bool IsLoopback(const std::string& listen) {
-  const std::string host = listen.substr(0, listen.rfind(':'));
-  return host == "127.0.0.1" || host == "localhost" || host == "[::1]" ||
-         host.rfind("127.", 0) == 0;
 }
 
 absl::Status WritePortFile(const std::string& path, int port) {
@@ -92,7 +88,15 @@ int main(int argc, char** argv) {
   if (!database.ok()) return Fail(std::string(database.status().message()));
   seaway::storage::HullStore store(database->get());
   HullRegistry registry(&store, options->limits);
-  HullServiceImpl hull_service(&registry);
+  absl::StatusOr<std::shared_ptr<grpc::ServerCredentials>> credentials = MakeServerCredentials(*options);
+  if (!credentials.ok()) return Fail(std::string(credentials.status().message()));
+  CallAuthorizer auth;
+  if (!options->token_file.empty()) {
+    absl::StatusOr<std::string> token = ReadTokenFile(options->token_file);
+    if (!token.ok()) return Fail(std::string(token.status().message()));
+    auth = CallAuthorizer(*std::move(token));
+  }
+  HullServiceImpl hull_service(&registry, &auth);
   // Influence tables under <data-dir>/tables/, recorded in the same database.
   seaway::storage::TableStore table_store(database->get());
   TableRegistryOptions table_options;
@@ -101,7 +105,7 @@ int main(int argc, char** argv) {
   CoefficientCalculator coefficients(&store, &tables);
   // Heavy work passes one bounded gate (job_gate.h).
   JobGate jobs(options->jobs);
-  HydrodynamicsServiceImpl hydrodynamics_service(&store, &tables, &coefficients, &jobs);
+  HydrodynamicsServiceImpl hydrodynamics_service(&store, &tables, &coefficients, &jobs, &auth);
   // Calm-water attitudes: converged results recorded in the same database.
   seaway::storage::CalmWaterStore calm_water_store(database->get());
   CoreCalmWaterSolver calm_water_solver;
@@ -111,7 +115,7 @@ int main(int argc, char** argv) {
   seaway::storage::RunStore run_store(database->get());
   CoreRunExecutor run_executor(&tables);
   RunCoordinator runs(&store, &run_store, &run_executor, &calm_water, &jobs);
-  RunServiceImpl run_service(&runs, &calm_water, &jobs);
+  RunServiceImpl run_service(&runs, &calm_water, &jobs, &auth);
 
   Metrics metrics;
   RegisterServerMetrics(&metrics, &jobs, &tables, &runs);
@@ -125,7 +129,7 @@ int main(int argc, char** argv) {
   // Without this gRPC sets SO_REUSEPORT, and a second server on the same port would silently
   // share its traffic (and its clients) with the first.
   builder.AddChannelArgument(GRPC_ARG_ALLOW_REUSEPORT, 0);
-  builder.AddListeningPort(options->listen, grpc::InsecureServerCredentials(), &port);
+  builder.AddListeningPort(options->listen, *credentials, &port);
   // The synchronous server's threads: every worker and queued job holds one, plus room for the
   // light calls (queries, health); beyond that gRPC itself answers RESOURCE_EXHAUSTED.
   grpc::ResourceQuota quota("seaway-server");
@@ -168,9 +172,7 @@ int main(int argc, char** argv) {
   LogLine(absl::StrFormat("listening on %s:%d, data %s (schema v%d), workers %d, queue %d", host,
                           port, db_path, (*database)->schema_version(), options->jobs.workers,
                           options->jobs.queue));
-  if (!IsLoopback(options->listen)) {
-    LogLine("warning: listening beyond loopback without TLS or authentication");
-  }
+  LogLine(SecuritySummary(*options));
 
   std::thread stopper([&server, &stop_signals] {
     int signal_number = 0;

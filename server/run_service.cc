@@ -5,6 +5,7 @@
 
 #include "absl/strings/str_format.h"
 #include "server/job_admission.h"
+#include "server/call_auth.h"
 #include "server/request_log.h"
 #include "server/status_mapping.h"
 
@@ -66,6 +67,7 @@ grpc::Status RunServiceImpl::CalmWater(grpc::ServerContext* context,
                                        const v1::CalmWaterRequest* request,
                                        grpc::ServerWriter<v1::CalmWaterResponse>* writer) {
   RequestLog log("CalmWater", context);
+  if (grpc::Status a = Authorize(auth_, *context); !a.ok()) return log.Done(a);
   absl::StatusOr<JobGate::Ticket> worker = AdmitJob(gate_, "calm water", context);
   if (!worker.ok()) return log.Done(ToGrpcStatus(worker.status()));
   GrpcCalmWaterStream stream(context, writer);
@@ -76,6 +78,7 @@ grpc::Status RunServiceImpl::CalmWater(grpc::ServerContext* context,
 grpc::Status RunServiceImpl::Run(grpc::ServerContext* context, const v1::RunRequest* request,
                                  grpc::ServerWriter<v1::RunResponse>* writer) {
   RequestLog log("Run", context);
+  if (grpc::Status a = Authorize(auth_, *context); !a.ok()) return log.Done(a);
   GrpcRunStream stream(context, writer);
   const absl::Status status = runs_->Run(*request, stream);
   return log.Done(ToGrpcStatus(status), status.ok() || stream.started() ? stream.Detail() : "");
@@ -84,6 +87,7 @@ grpc::Status RunServiceImpl::Run(grpc::ServerContext* context, const v1::RunRequ
 grpc::Status RunServiceImpl::GetRun(grpc::ServerContext* context,
                                     const v1::GetRunRequest* request, v1::RunRecord* response) {
   RequestLog log("GetRun", context);
+  if (grpc::Status a = Authorize(auth_, *context); !a.ok()) return log.Done(a);
   absl::StatusOr<v1::RunRecord> record = runs_->Get(*request);
   if (!record.ok()) return log.Done(ToGrpcStatus(record.status()));
   *response = std::move(*record);
@@ -96,6 +100,7 @@ grpc::Status RunServiceImpl::AnalyseRun(grpc::ServerContext* context,
                                         const v1::AnalyseRunRequest* request,
                                         v1::AnalyseRunResponse* response) {
   RequestLog log("AnalyseRun", context);
+  if (grpc::Status a = Authorize(auth_, *context); !a.ok()) return log.Done(a);
   absl::StatusOr<v1::AnalyseRunResponse> analysis = runs_->Analyse(*request);
   if (!analysis.ok()) return log.Done(ToGrpcStatus(analysis.status()));
   *response = std::move(*analysis);
@@ -109,6 +114,7 @@ grpc::Status RunServiceImpl::ListRuns(grpc::ServerContext* context,
                                       const v1::ListRunsRequest* request,
                                       v1::ListRunsResponse* response) {
   RequestLog log("ListRuns", context);
+  if (grpc::Status a = Authorize(auth_, *context); !a.ok()) return log.Done(a);
   absl::StatusOr<v1::ListRunsResponse> list = runs_->List(*request);
   if (!list.ok()) return log.Done(ToGrpcStatus(list.status()));
   *response = std::move(*list);

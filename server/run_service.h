@@ -4,6 +4,7 @@
 // lives here.
 
 #include "seaway/v1/run_service.grpc.pb.h"
+#include "server/call_auth.h"
 #include "server/calm_water_coordinator.h"
 #include "server/job_gate.h"
 #include "server/run_coordinator.h"
@@ -14,8 +15,9 @@ class RunServiceImpl final : public v1::RunService::Service {
  public:
   // With `gate`, CalmWater takes a worker from it first (job_gate.h), also when every speed is
   // stored; Run leaves that to the coordinator (stored runs need none).
-  RunServiceImpl(RunCoordinator* runs, CalmWaterCoordinator* calm_water, JobGate* gate = nullptr)
-      : runs_(runs), calm_water_(calm_water), gate_(gate) {}
+  RunServiceImpl(RunCoordinator* runs, CalmWaterCoordinator* calm_water, JobGate* gate = nullptr,
+                 const CallAuthorizer* auth = nullptr)
+      : runs_(runs), calm_water_(calm_water), gate_(gate), auth_(auth) {}
 
   grpc::Status Run(grpc::ServerContext* context, const v1::RunRequest* request,
                    grpc::ServerWriter<v1::RunResponse>* writer) override;
@@ -32,6 +34,7 @@ class RunServiceImpl final : public v1::RunService::Service {
   RunCoordinator* runs_;
   CalmWaterCoordinator* calm_water_;
   JobGate* gate_;
+  const CallAuthorizer* auth_;
 };
 
 }  // namespace seaway::server

@@ -24,10 +24,12 @@ std::string ServerUsage() {
                      [--max-mesh-mib N] [--max-panels N] [--workers N] [--queue N]
                      [--retry-after-s N] [--table-memory-gib N]
                      [--metrics-listen HOST:PORT] [--metrics-port-file FILE]
+                     [--tls-cert FILE --tls-key FILE [--tls-client-ca FILE]]
+                     [--token-file FILE] [--allow-insecure-remote]
 
 Serves Seaway's gRPC API (seaway.v1.HullService and grpc.health.v1.Health).
   --listen HOST:PORT  address to listen on (default 127.0.0.1:50051; port 0 = any free port).
-                      The server has no TLS or authentication yet: keep it on loopback.
+                      Beyond loopback the server needs TLS or a token (or --allow-insecure-remote)
   --data-dir DIR      data directory, created if absent; holds seaway.sqlite (default ./seaway-data)
   --port-file FILE    write the bound port number to FILE once serving
   --max-mesh-mib N    largest uploaded mesh file, MiB (default 64, 1..1024)
@@ -42,6 +44,11 @@ Serves Seaway's gRPC API (seaway.v1.HullService and grpc.health.v1.Health).
   --metrics-listen HOST:PORT  serve Prometheus metrics (GET /metrics) over plain HTTP there
                       (default: none; port 0 = any free port)
   --metrics-port-file FILE    write the metrics page's bound port number to FILE
+  --tls-cert FILE, --tls-key FILE  serve TLS with this PEM certificate chain and private key
+  --tls-client-ca FILE  also require client certificates signed by these PEM CAs (mutual TLS)
+  --token-file FILE   require "authorization: Bearer <token>" on every Seaway call; the file
+                      holds the token (at least 16 printable characters). Health stays open.
+  --allow-insecure-remote  listen beyond loopback with neither TLS nor a token
 Stops cleanly on SIGTERM or SIGINT; everything stored is kept across restarts.
 )";
 }
@@ -52,6 +59,10 @@ absl::StatusOr<ServerOptions> ParseServerOptions(const std::vector<std::string>&
     const std::string& flag = args[i];
     if (flag == "--help" || flag == "-h") {
       options.help = true;
+      continue;
+    }
+    if (flag == "--allow-insecure-remote") {
+      options.allow_insecure_remote = true;
       continue;
     }
     if (i + 1 >= args.size()) {
@@ -98,6 +109,14 @@ absl::StatusOr<ServerOptions> ParseServerOptions(const std::vector<std::string>&
       options.metrics_listen = value;
     } else if (flag == "--metrics-port-file") {
       options.metrics_port_file = value;
+    } else if (flag == "--tls-cert" || flag == "--tls-key" || flag == "--tls-client-ca" ||
+               flag == "--token-file") {
+      if (value.empty()) return absl::InvalidArgumentError(absl::StrFormat("%s: empty path", flag));
+      std::string& field = flag == "--tls-cert"  ? options.tls_cert
+                           : flag == "--tls-key" ? options.tls_key
+                           : flag == "--token-file" ? options.token_file
+                                                    : options.tls_client_ca;
+      field = value;
     } else if (flag == "--workers") {
       auto n = ParseInt(flag, value, 1, 1024);
       if (!n.ok()) return n.status();
@@ -114,6 +133,12 @@ absl::StatusOr<ServerOptions> ParseServerOptions(const std::vector<std::string>&
       return absl::InvalidArgumentError(
           absl::StrFormat("unknown flag '%s' (see seaway-server --help)", flag));
     }
+  }
+  if (options.tls_cert.empty() != options.tls_key.empty()) {
+    return absl::InvalidArgumentError("--tls-cert and --tls-key go together: give both or neither");
+  }
+  if (!options.tls_client_ca.empty() && options.tls_cert.empty()) {
+    return absl::InvalidArgumentError("--tls-client-ca needs --tls-cert and --tls-key (mutual TLS)");
   }
   return options;
 }

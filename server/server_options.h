@@ -18,6 +18,11 @@ struct ServerOptions {
   std::string port_file;                   // if set, the bound port is written there
   std::string metrics_listen;              // HOST:PORT of the metrics page; empty = none
   std::string metrics_port_file;           // if set, the metrics page's bound port
+  // Security (call_auth.h; TLS by grpc::SslServerCredentials): PEM files.
+  std::string tls_cert, tls_key;  // both or neither
+  std::string tls_client_ca;      // requires and verifies client certificates; needs tls_cert
+  std::string token_file;         // bearer token for every Seaway call
+  bool allow_insecure_remote = false;  // listen beyond loopback without TLS or token
   std::size_t table_memory_bytes = std::size_t{16} << 30;  // TableRegistryOptions budget
   HullLimits limits;
   JobGateOptions jobs;  // --workers, --queue, --retry-after-s
