@@ -31,30 +31,34 @@ absl::StatusOr<std::string> ReadFile(const std::string& flag, const std::string&
   return text.str();
 }
 
-class TokenInterceptor final : public grpc::experimental::Interceptor {
+// Adds fixed metadata (the token's "authorization", the "seaway-route") to every call.
+class MetadataInterceptor final : public grpc::experimental::Interceptor {
  public:
-  explicit TokenInterceptor(const std::string* header) : header_(header) {}
+  explicit MetadataInterceptor(const std::vector<std::pair<std::string, std::string>>* entries)
+      : entries_(entries) {}
   void Intercept(grpc::experimental::InterceptorBatchMethods* methods) override {
     if (methods->QueryInterceptionHookPoint(
             grpc::experimental::InterceptionHookPoints::PRE_SEND_INITIAL_METADATA)) {
-      methods->GetSendInitialMetadata()->insert({"authorization", *header_});
+      for (const auto& e : *entries_) methods->GetSendInitialMetadata()->insert(e);
     }
     methods->Proceed();
   }
 
  private:
-  const std::string* header_;
+  const std::vector<std::pair<std::string, std::string>>* entries_;
 };
 
-class TokenInterceptorFactory final : public grpc::experimental::ClientInterceptorFactoryInterface {
+class MetadataInterceptorFactory final : public grpc::experimental::ClientInterceptorFactoryInterface {
  public:
-  explicit TokenInterceptorFactory(std::string token) : header_("Bearer " + std::move(token)) {}
+  explicit MetadataInterceptorFactory(std::vector<std::pair<std::string, std::string>> entries)
+      : entries_(std::move(entries)) {}
   grpc::experimental::Interceptor* CreateClientInterceptor(grpc::experimental::ClientRpcInfo*) override {
-    return new TokenInterceptor(&header_);
+    return new MetadataInterceptor(&entries_);
   }
 
  private:
-  const std::string header_;  // lives as long as the channel (the channel owns the factory)
+  // Lives as long as the channel (the channel owns the factory).
+  const std::vector<std::pair<std::string, std::string>> entries_;
 };
 
 }  // namespace
@@ -92,6 +96,13 @@ absl::StatusOr<ChannelSecurity> ChannelSecurityFromArgs(const ParsedArgs& args) 
       return absl::InvalidArgumentError(absl::StrFormat("--token-file %s: empty", token_file));
     }
   }
+  s.route = Setting(args, "--routing-key", "SEAWAY_ROUTE");
+  for (const char ch : s.route) {
+    if (ch < '!' || ch > '~') {
+      return absl::InvalidArgumentError(
+          absl::StrFormat("--routing-key = '%s': printable ASCII without spaces only", s.route));
+    }
+  }
   return s;
 }
 
@@ -105,9 +116,12 @@ std::shared_ptr<grpc::Channel> MakeChannel(const std::string& server, const Chan
     ssl.pem_private_key = security.key_pem;
     credentials = grpc::SslCredentials(ssl);
   }
-  if (security.token.empty()) return grpc::CreateCustomChannel(server, credentials, channel_args);
+  std::vector<std::pair<std::string, std::string>> entries;
+  if (!security.token.empty()) entries.emplace_back("authorization", "Bearer " + security.token);
+  if (!security.route.empty()) entries.emplace_back("seaway-route", security.route);
+  if (entries.empty()) return grpc::CreateCustomChannel(server, credentials, channel_args);
   std::vector<std::unique_ptr<grpc::experimental::ClientInterceptorFactoryInterface>> interceptors;
-  interceptors.push_back(std::make_unique<TokenInterceptorFactory>(security.token));
+  interceptors.push_back(std::make_unique<MetadataInterceptorFactory>(std::move(entries)));
   return grpc::experimental::CreateCustomChannelWithInterceptors(server, credentials, channel_args,
                                                                  std::move(interceptors));
 }

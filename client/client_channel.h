@@ -7,6 +7,9 @@
 //   --tls-cert FILE    SEAWAY_TLS_CERT   PEM client certificate chain (with --tls-key)
 //   --tls-key FILE     SEAWAY_TLS_KEY    PEM client private key
 //   --token-file FILE  SEAWAY_TOKEN_FILE the bearer token (the file's content, trimmed)
+//   --routing-key KEY  SEAWAY_ROUTE      the "seaway-route" metadata of every call, which a
+//                                        proxy hashes on (deploy/nginx; `seaway sweep` sets
+//                                        its own per run and refuses this one)
 
 #include <grpcpp/grpcpp.h>
 
@@ -21,6 +24,7 @@ namespace seaway::client {
 struct ChannelSecurity {
   std::string ca_pem, cert_pem, key_pem;  // empty = not given
   std::string token;                      // empty = no token
+  std::string route;                      // empty = no routing metadata
   bool tls() const { return !ca_pem.empty(); }
 };
 

@@ -15,6 +15,7 @@
 #include "client/hull_commands.h"
 #include "client/hydrodynamics_commands.h"
 #include "client/run_commands.h"
+#include "client/sweep_command.h"
 #include "client/usage.h"
 
 namespace {
@@ -46,7 +47,9 @@ int main(int argc, char** argv) {
       // hull add
       "--transom", "--transom-model",
       // channel security (client_channel.h)
-      "--tls-ca", "--tls-cert", "--tls-key", "--token-file"};
+      "--tls-ca", "--tls-cert", "--tls-key", "--token-file", "--routing-key",
+      // sweep
+      "--jonswap-grid", "--concurrency"};
   const std::set<std::string> switch_flags = {"--json", "--help", "-h", "--linear-fk"};
   const std::set<std::string> repeatable_flags = {"--heading", "--point", "--damping",
                                                   "--channel"};
@@ -107,10 +110,12 @@ int main(int argc, char** argv) {
     status = RunRunsCommand(context, rest);
   } else if (command == "calm-water") {
     status = RunCalmWaterCommand(context, rest);
+  } else if (command == "sweep") {
+    status = RunSweepCommand(context, rest);
   } else {
     std::fprintf(stderr,
                  "seaway: unknown command '%s' (allowed: hull, health, prepare, coefficients, "
-                 "run, runs, calm-water; see --help)\n",
+                 "run, runs, calm-water, sweep; see --help)\n",
                  command.c_str());
     return kExitUsage;
   }

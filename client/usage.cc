@@ -12,6 +12,8 @@ Security (else $SEAWAY_TLS_CA, $SEAWAY_TLS_CERT, $SEAWAY_TLS_KEY, $SEAWAY_TOKEN_
   --tls-ca FILE       connect with TLS, verifying the server against these PEM CAs
   --tls-cert FILE, --tls-key FILE  present this client certificate (mutual TLS)
   --token-file FILE   send the bearer token in FILE with every call
+  --routing-key KEY   send "seaway-route: KEY" with every call ($SEAWAY_ROUTE), for a proxy
+                      that routes on it (deploy/nginx: HULL_ID@SPEEDkn, as `sweep` sends)
 
 Commands:
   hull add NAME (--mesh FILE [--format gdf|nemoh|stl] [--scale S] | --builtin SPEC)
@@ -130,7 +132,19 @@ Commands:
       properties as registered (without --mass: the displacement at rest, G above B).
       Results are stored; an identical request is answered from the store ("cached").
       --max-iterations N  per speed, 1..100 (default 20); not converged: FAILED_PRECONDITION
-  Streaming commands (prepare, coefficients, run, calm-water) wait for the server without a deadline
+  sweep (HULL | NAME --builtin SPEC | NAME --mesh FILE [hull add flags]) --speed-kn LIST
+        --heading LIST --jonswap-grid hs=LIST,tp=LIST[,gamma=G] --duration S --out FILE.csv
+        [--concurrency N] [run flags: --dt, --memory-steps, --seed, --components, --modes, ...]
+      Every (speed, heading, hs, tp) of the grid as a run, N at a time (default 2, 1..64),
+      over one server or a proxy: each call carries the metadata seaway-route = HULL_ID@SPEEDkn
+      (deploy/nginx hashes on it). With a hull definition the hull is registered on every
+      route first. Each finished case is appended to FILE at once; a sweep with the same FILE
+      skips the cases already in it (stored runs come back from the server's store), and
+      the file is rewritten in grid order at the end: speed_kn,heading_deg,hs_m,tp_s,run_id,
+      cached,stored,run_seconds, then per channel _std, _significant_amplitude,
+      _std_ratio_to_wave. RESOURCE_EXHAUSTED / UNAVAILABLE are retried (the server's hint,
+      at most 30 attempts); failed cases are listed at the end (exit status 1).
+  Streaming commands (prepare, coefficients, run, calm-water, sweep) wait for the server without a deadline
   unless --timeout is given; interrupting `run` cancels it (nothing is stored).
 IDs and HULL: the full id (hull or run) or a unique prefix of at least 8 characters.
 

@@ -10,6 +10,7 @@ packages=(
   libsqlite3-dev sqlite3
   libgtest-dev libgmock-dev libbenchmark-dev
   python3
+  nginx
 )
 missing=()
 for p in "${packages[@]}"; do

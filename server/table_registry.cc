@@ -88,10 +88,10 @@ TableRegistryCounts TableRegistry::counts() const {
 }
 
 void TableRegistry::Account(const std::string& text, const std::shared_ptr<Entry>& entry,
-                            const absl::StatusOr<PreparedTables>& result) {
+                            bool first, const absl::StatusOr<PreparedTables>& result) {
   absl::MutexLock lock(&entries_mutex_);
   if (!result.ok()) return;
-  switch (result->origin) {
+  switch (first ? result->origin : TableOrigin::kAlreadyBuilt) {
     case TableOrigin::kAlreadyBuilt: ++counts_.served_from_memory; break;
     case TableOrigin::kLoadedFromFile: ++counts_.loaded_from_file; break;
     case TableOrigin::kNewlyBuilt: ++counts_.built; break;
@@ -163,7 +163,7 @@ absl::StatusOr<PreparedTables> TableRegistry::Prepare(const StoredHull& hull,
     if (result.ok() && was_done) result->origin = TableOrigin::kAlreadyBuilt;
   }
   if (result.ok()) result->request_seconds = absl::ToDoubleSeconds(absl::Now() - start);
-  Account(text, entry, result);
+  Account(text, entry, first, result);
   return result;
 }
 

@@ -117,9 +117,10 @@ class TableRegistry {
                                        const TableProgressSink& progress);
   absl::StatusOr<PreparedTables> WaitFor(Entry& entry, const TableProgressSink& progress);
   std::string FullPath(const TableKey& key) const;
-  // Counts the prepare's origin, marks `text` used, and evicts least recently used entries
-  // (never `text`) while over the budget.
-  void Account(const std::string& text, const std::shared_ptr<Entry>& entry,
+  // Counts the prepare's origin (a call that waited for another's load or build counts as
+  // served from memory), marks `text` used, and evicts least recently used entries (never
+  // `text`) while over the budget.
+  void Account(const std::string& text, const std::shared_ptr<Entry>& entry, bool first,
                const absl::StatusOr<PreparedTables>& result);
 
   storage::TableStore* records_;

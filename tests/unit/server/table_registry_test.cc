@@ -171,6 +171,8 @@ TEST_F(TableRegistryTest, ConcurrentRequestsShareOneBuild) {
   EXPECT_EQ(second_result->tables, first->tables);
   EXPECT_EQ(second_result->origin, TableOrigin::kNewlyBuilt);  // it waited for the build
   EXPECT_GE(second_progress, 1);                               // and relayed its progress
+  EXPECT_EQ(registry->counts().built, 1);  // one build, however many waited for it
+  EXPECT_EQ(registry->counts().served_from_memory, 1);
 }
 
 TEST_F(TableRegistryTest, OverTheMemoryBudgetTheLeastRecentlyUsedLeaveAndComeBackFromTheirFiles) {
