@@ -9,7 +9,7 @@ packages=(
   libabsl-dev libssl-dev openssl
   libsqlite3-dev sqlite3
   libgtest-dev libgmock-dev libbenchmark-dev
-  python3
+  python3 python3-yaml
   nginx
 )
 missing=()
