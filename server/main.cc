@@ -48,6 +48,19 @@ int Fail(const std::string& message) {
   return 1;
 }
 
+// Deletes <data_dir>/tables/*.tmp-* and returns how many.
+int RemoveInterruptedTableWrites(const std::string& data_dir) {
+  std::error_code ec;
+  int removed = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(std::filesystem::path(data_dir) / "tables", ec)) {
+    if (entry.path().filename().string().find(".tmp-") != std::string::npos &&
+        std::filesystem::remove(entry.path(), ec)) {
+      ++removed;
+    }
+  }
+  return removed;
+}
+
 absl::Status WritePortFile(const std::string& path, int port) {
   const std::string tmp = path + ".tmp";
   {
@@ -86,6 +99,15 @@ int main(int argc, char** argv) {
   const std::string db_path = (std::filesystem::path(options->data_dir) / "seaway.sqlite").string();
   auto database = seaway::storage::Database::Open(db_path);
   if (!database.ok()) return Fail(std::string(database.status().message()));
+  // A damaged database stops the start (nothing is written to it); the operator restores it.
+  if (absl::Status s = (*database)->CheckIntegrity(); !s.ok()) {
+    return Fail(std::string(s.message()) + " (the server does not start on a damaged database)");
+  }
+  // Temporary table files of a write that a crash interrupted (memory_table_file.h writes to
+  // NAME.tmp-XXXXXX and renames): never loaded, removed here.
+  if (const int removed = RemoveInterruptedTableWrites(options->data_dir); removed > 0) {
+    LogLine(absl::StrFormat("removed %d temporary table file(s) of interrupted writes", removed));
+  }
   seaway::storage::HullStore store(database->get());
   HullRegistry registry(&store, options->limits);
   absl::StatusOr<std::shared_ptr<grpc::ServerCredentials>> credentials = MakeServerCredentials(*options);
