@@ -8,7 +8,7 @@
 # | seaway::proto   | protobuf, gRPC                            | anything of ours                 |
 # | seaway::storage | SQLite (C API), Abseil, OpenSSL (SHA-256) | core, gRPC                       |
 # | seaway::server  | core, proto, storage, gRPC                | client                           |
-# | seaway::client  | proto, gRPC                               | core, storage, server            |
+# | seaway::client  | proto, gRPC (also seaway-load)            | core, storage, server            |
 # | tools/ (CLIs)   | core                                      | proto, storage, server, client   |
 # | bench/          | core, Google Benchmark                    | proto, storage, server, client   |
 cmake_minimum_required(VERSION 3.25)

@@ -8,3 +8,6 @@ target_link_libraries(seaway_client_lib PUBLIC seaway::proto gRPC::grpc++ absl::
   absl::statusor absl::strings absl::str_format)
 add_executable(seaway main.cc)
 target_link_libraries(seaway PRIVATE seaway::client)
+# seaway-load: the load generator of bench/load_test.sh (wire API only, like the client).
+add_executable(seaway-load load/seaway_load.cc)
+target_link_libraries(seaway-load PRIVATE seaway::proto gRPC::grpc++)
