@@ -137,6 +137,7 @@ int main(int argc, char** argv) {
   seaway::storage::RunStore run_store(database->get());
   CoreRunExecutor run_executor(&tables);
   RunCoordinator runs(&store, &run_store, &run_executor, &calm_water, &jobs);
+  runs.SetLimits(options->run_limits);
   RunServiceImpl run_service(&runs, &calm_water, &jobs, &auth);
 
   Metrics metrics;

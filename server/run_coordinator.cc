@@ -285,6 +285,7 @@ absl::Status RunCoordinator::Run(const v1::RunRequest& request, RunStream& strea
     ++replayed_;
     return Replay(**stored, stream);
   }
+  if (absl::Status s = CheckRunLimits(*spec, limits_); !s.ok()) return s;
   JobGate::Ticket worker;
   if (gate_ != nullptr) {
     absl::StatusOr<JobGate::Ticket> t = gate_->Acquire("run", [&stream] { return stream.Cancelled(); });

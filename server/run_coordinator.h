@@ -73,6 +73,10 @@ class RunCoordinator {
   // AnalyseDecodedRun; DATA_LOSS for a damaged stored run.
   absl::StatusOr<v1::AnalyseRunResponse> Analyse(const v1::AnalyseRunRequest& request);
 
+  // The server's limits on runs it computes (run_request.h; beyond them RESOURCE_EXHAUSTED; a
+  // stored run is served whatever the limits). Call before serving.
+  void SetLimits(const RunLimits& limits) { limits_ = limits; }
+
   // Runs answered from the store (cache hits) and runs computed to the end, since start.
   std::int64_t replayed() const { return replayed_.load(); }
   std::int64_t computed() const { return computed_.load(); }
@@ -91,6 +95,7 @@ class RunCoordinator {
   RunExecutor* executor_;
   CalmWaterCoordinator* calm_water_;
   JobGate* gate_;
+  RunLimits limits_;
   std::atomic<std::int64_t> replayed_{0};
   std::atomic<std::int64_t> computed_{0};
 };

@@ -507,4 +507,20 @@ std::string RunKeyText(const RunSpec& spec, const std::string& full_hull_id, dou
 
 std::string RunId(const std::string& key_text) { return storage::Sha256Hex(key_text); }
 
+absl::Status CheckRunLimits(const RunSpec& spec, const RunLimits& limits) {
+  if (spec.steps > limits.max_steps) {
+    return absl::ResourceExhaustedError(absl::StrFormat(
+        "duration_s = %g at time_step_s = %g is %d steps, over this server's limit of %d "
+        "(--max-run-steps)",
+        spec.duration_s, spec.tables.time_step_s, spec.steps, limits.max_steps));
+  }
+  const bool spectrum = spec.sea.kind != SeaKind::kRegular;
+  if (spectrum && spec.sea.components > limits.max_components) {
+    return absl::ResourceExhaustedError(absl::StrFormat(
+        "sea.components = %d, over this server's limit of %d (--max-wave-components)",
+        spec.sea.components, limits.max_components));
+  }
+  return absl::OkStatus();
+}
+
 }  // namespace seaway::server

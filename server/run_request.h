@@ -99,6 +99,15 @@ double TrimDegToRad(double trim_deg);
 
 absl::StatusOr<RunSpec> ValidateRunRequest(const v1::RunRequest& request);
 
+// A server's own, lower limits on a valid run (server flags --max-run-steps,
+// --max-wave-components): beyond them RESOURCE_EXHAUSTED naming the quantity, its value and the
+// limit (the protocol's ranges above stay INVALID_ARGUMENT).
+struct RunLimits {
+  int max_steps = 1000000;     // in [2, 1000000]
+  int max_components = 10000;  // in [1, 10000]
+};
+absl::Status CheckRunLimits(const RunSpec& spec, const RunLimits& limits);
+
 // The canonical request as stored: `full_hull_id`, defaults explicit, free modes in mode order,
 // components and seed cleared for a regular wave.
 v1::RunRequest CanonicalRunRequest(const RunSpec& spec, const std::string& full_hull_id);

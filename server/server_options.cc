@@ -21,7 +21,8 @@ absl::StatusOr<std::int64_t> ParseInt(const std::string& flag, const std::string
 
 std::string ServerUsage() {
   return R"(usage: seaway-server [--listen HOST:PORT] [--data-dir DIR] [--port-file FILE]
-                     [--max-mesh-mib N] [--max-panels N] [--workers N] [--queue N]
+                     [--max-mesh-mib N] [--max-panels N] [--max-run-steps N]
+                     [--max-wave-components N] [--workers N] [--queue N]
                      [--retry-after-s N] [--table-memory-gib N]
                      [--metrics-listen HOST:PORT] [--metrics-port-file FILE]
                      [--tls-cert FILE --tls-key FILE [--tls-client-ca FILE]]
@@ -34,6 +35,9 @@ Serves Seaway's gRPC API (seaway.v1.HullService and grpc.health.v1.Health).
   --port-file FILE    write the bound port number to FILE once serving
   --max-mesh-mib N    largest uploaded mesh file, MiB (default 64, 1..1024)
   --max-panels N      most panels in a wetted mesh (default 200000, 8..2000000)
+  --max-run-steps N   most time steps of a computed run (default 1000000, 2..1000000)
+  --max-wave-components N  most frequency components of a spectrum run (default 10000, 1..10000)
+                      (beyond these limits: RESOURCE_EXHAUSTED naming the limit)
   --workers N         heavy jobs (table builds, computed runs, calm water, coefficients) run
                       at once (default 2, 1..1024); stored results are served without one
   --queue N           heavy jobs that may wait for a worker (default 16, 0..100000); beyond
@@ -117,6 +121,14 @@ absl::StatusOr<ServerOptions> ParseServerOptions(const std::vector<std::string>&
                            : flag == "--token-file" ? options.token_file
                                                     : options.tls_client_ca;
       field = value;
+    } else if (flag == "--max-run-steps") {
+      auto n = ParseInt(flag, value, 2, 1000000);
+      if (!n.ok()) return n.status();
+      options.run_limits.max_steps = static_cast<int>(*n);
+    } else if (flag == "--max-wave-components") {
+      auto n = ParseInt(flag, value, 1, 10000);
+      if (!n.ok()) return n.status();
+      options.run_limits.max_components = static_cast<int>(*n);
     } else if (flag == "--workers") {
       auto n = ParseInt(flag, value, 1, 1024);
       if (!n.ok()) return n.status();

@@ -9,6 +9,7 @@
 #include "absl/status/statusor.h"
 #include "server/hull_registry.h"
 #include "server/job_gate.h"
+#include "server/run_request.h"
 
 namespace seaway::server {
 
@@ -26,6 +27,7 @@ struct ServerOptions {
   std::size_t table_memory_bytes = std::size_t{16} << 30;  // TableRegistryOptions budget
   HullLimits limits;
   JobGateOptions jobs;  // --workers, --queue, --retry-after-s
+  RunLimits run_limits;  // --max-run-steps, --max-wave-components
   bool help = false;
 };
 

@@ -102,7 +102,7 @@ absl::Status CheckMeshQuality(const PanelMesh& mesh, const MeshQualityOptions& o
   if (mesh.empty()) return absl::InvalidArgumentError("mesh quality: the mesh has no panels");
   const int n_panels = mesh.panel_count();
   if (n_panels > options.max_panels) {
-    return absl::InvalidArgumentError(
+    return absl::ResourceExhaustedError(
         absl::StrFormat("mesh quality: the mesh has %d panels, more than max_panels = %d", n_panels,
                         options.max_panels));
   }

@@ -5,7 +5,7 @@
 // CheckMeshQuality returns InvalidArgument with the FIRST problem found, in this order:
 //   1. the options are invalid (MeshQualityOptions::Validate);
 //   2. the mesh has no panels;
-//   3. it has more than max_panels panels;
+//   3. it has more than max_panels panels (ResourceExhausted: a limit, not a malformed mesh);
 //   4. a corner has non-finite coordinates;
 //   5. a panel is degenerate: repeated corners (same vertex, or two vertices at the same
 //      point) or an area below min_panel_area_fraction of the mean panel area;

@@ -102,7 +102,7 @@ TEST(MeshQualityTest, RejectsTooManyPanels) {
   MeshQualityOptions o;
   o.max_panels = 10;
   const absl::Status s = CheckMeshQuality(Barge(), o);
-  EXPECT_EQ(s.code(), absl::StatusCode::kInvalidArgument);
+  EXPECT_EQ(s.code(), absl::StatusCode::kResourceExhausted);  // a limit, not a malformed mesh
   EXPECT_THAT(s.message(), HasSubstr("more than max_panels = 10"));
 }
 

@@ -62,6 +62,31 @@ TEST(RunRequestTest, FillsTheDefaults) {
   EXPECT_EQ(Key(canonical), Key(Jonswap()));
 }
 
+TEST(RunRequestTest, ServerLimitsGiveResourceExhaustedNamingTheLimit) {
+  absl::StatusOr<RunSpec> s = ValidateRunRequest(Jonswap());  // 36000 steps, 200 components
+  ASSERT_TRUE(s.ok()) << s.status();
+  EXPECT_TRUE(CheckRunLimits(*s, RunLimits{}).ok());
+  RunLimits steps;
+  steps.max_steps = 35999;
+  const absl::Status a = CheckRunLimits(*s, steps);
+  EXPECT_EQ(a.code(), absl::StatusCode::kResourceExhausted);
+  EXPECT_THAT(a.message(), HasSubstr("36000 steps, over this server's limit of 35999 (--max-run-steps)"));
+  steps.max_steps = 36000;  // the limit itself is allowed
+  EXPECT_TRUE(CheckRunLimits(*s, steps).ok());
+  RunLimits components;
+  components.max_components = 199;
+  const absl::Status b = CheckRunLimits(*s, components);
+  EXPECT_EQ(b.code(), absl::StatusCode::kResourceExhausted);
+  EXPECT_THAT(b.message(), HasSubstr("sea.components = 200, over this server's limit of 199"));
+  // A regular wave has no components: the component limit does not apply.
+  v1::RunRequest regular = Jonswap();
+  regular.mutable_sea()->mutable_regular()->set_amplitude_m(1.0);
+  regular.mutable_sea()->mutable_regular()->set_period_s(8.0);
+  absl::StatusOr<RunSpec> r = ValidateRunRequest(regular);
+  ASSERT_TRUE(r.ok()) << r.status();
+  EXPECT_TRUE(CheckRunLimits(*r, components).ok());
+}
+
 TEST(RunRequestTest, OneKeyPerComputationAndAnotherForAnyChange) {
   const std::string base = Key(Jonswap());
   v1::RunRequest explicit_defaults = Jonswap();
