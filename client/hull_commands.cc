@@ -6,14 +6,12 @@
 #include <cstdio>
 #include <fstream>
 #include <iostream>
-#include <sstream>
 
 #include "absl/strings/ascii.h"
 #include "absl/strings/str_format.h"
-#include "client/hull_args.h"
-#include "client/register_hull_args.h"
 #include "client/hull_printer.h"
 #include "client/json_writer.h"
+#include "client/register_hull_args.h"
 #include "client/rpc_status.h"
 #include "grpc/health/v1/health.grpc.pb.h"
 #include "seaway/v1/hull_service.grpc.pb.h"

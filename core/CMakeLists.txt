@@ -9,4 +9,7 @@ target_link_libraries(seaway_core
   PRIVATE Threads::Threads OpenMP::OpenMP_CXX)
 # The large-time expansion multiplies finite complex numbers in its inner loop; without this flag
 # every product carries the C99 Annex G inf/NaN recovery branch (about 2x slower, measured).
-set_source_files_properties(green/transient_asymptotic.cc PROPERTIES COMPILE_OPTIONS -fcx-limited-range)
+# (GCC's flag; clang 14, used only for the fuzz build, has no equivalent and goes without.)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  set_source_files_properties(green/transient_asymptotic.cc PROPERTIES COMPILE_OPTIONS -fcx-limited-range)
+endif()

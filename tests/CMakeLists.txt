@@ -37,6 +37,7 @@ endforeach()
 # seaway-green (tools/green): the row parser's unit test links the tool's library; two drivers
 # pipe rows through the binary (python3, stdlib only).
 target_link_libraries(green_csv_test PRIVATE seaway::green_csv)
+target_link_libraries(fuzz_regression_test PRIVATE seaway::fuzz_entries)
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 add_test(NAME seaway_green_reference_test
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/verification/seaway_green_reference_test.py
