@@ -58,7 +58,7 @@ awk -v secs="$seconds" '
     for (i = start; i <= mid; i++) if (m[i] > p1) p1 = m[i]
     for (i = mid + 1; i <= n; i++) if (m[i] > p2) p2 = m[i]
     printf "server memory (RSS) during the load: start %.1f MB, peak %.1f MB, end %.1f MB (%d samples); " \
-           "peak of the second half minus the first half's: %+.1f MB\n",
+           "second-half peak minus first-half peak: %+.1f MB\n",
            m[start] / 1024, peak / 1024, m[n] / 1024, n - start + 1, (p2 - p1) / 1024
   }' "$WORK/rss"
 mport=$(cat "$WORK/mport")
