@@ -5,8 +5,10 @@
 #include <atomic>
 #include <chrono>
 #include <cstdlib>
+#include <cstring>
 #include <cstdio>
 #include <filesystem>
+#include <future>
 #include <fstream>
 #include <iostream>
 #include <map>
@@ -30,6 +32,7 @@ namespace {
 
 constexpr int kMaxAttempts = 30;
 constexpr const char* kRouteMetadata = "seaway-route";
+constexpr const char* kSettingsLine = "# sweep settings: ";
 
 // The outcome of one run: its header and statistics.
 struct CaseResult {
@@ -110,8 +113,13 @@ absl::StatusOr<CaseResult> RunOnce(const CommandContext& context, const v1::RunR
   return r;
 }
 
+// UNAVAILABLE, and RESOURCE_EXHAUSTED when it is the server being busy (its job queue's
+// "retry after", or gRPC's own thread quota), not a request over a limit.
 bool Retryable(const absl::Status& s) {
-  return s.code() == absl::StatusCode::kResourceExhausted || s.code() == absl::StatusCode::kUnavailable;
+  if (s.code() == absl::StatusCode::kUnavailable) return true;
+  if (s.code() != absl::StatusCode::kResourceExhausted) return false;
+  const std::string m(s.message());
+  return m.find("retry after") != std::string::npos || m.find("quota") != std::string::npos;
 }
 
 // Writes `text` to `path` atomically (temporary file, then rename).
@@ -157,11 +165,15 @@ absl::Status RunSweepCommand(const CommandContext& context, const ParsedArgs& ar
   }
 
   // Resume: rows already in the summary.
-  std::string header;
+  std::string header, file_settings;
   std::map<std::size_t, std::string> rows;  // case index -> row
   if (std::ifstream in(plan->out); in) {
     std::string line;
     while (std::getline(in, line)) {
+      if (line.rfind(kSettingsLine, 0) == 0) {
+        file_settings = line.substr(std::strlen(kSettingsLine));
+        continue;
+      }
       if (line.empty() || line[0] == '#') continue;
       if (line.rfind("speed_kn,", 0) == 0) {
         header = line;
@@ -176,7 +188,8 @@ absl::Status RunSweepCommand(const CommandContext& context, const ParsedArgs& ar
     }
   }
   std::mutex mutex;  // guards header, rows, append, registered, failures, stdout
-  std::set<std::string> registered;  // routes the hull was registered on
+  // Routes the hull is registered on (or being registered on): the registration's outcome.
+  std::map<std::string, std::shared_future<absl::Status>> registered;
   auto register_on = [&](const std::string& route) -> absl::StatusOr<std::string> {
     auto stub = v1::HullService::NewStub(context.channel);
     grpc::ClientContext rpc;
@@ -195,6 +208,22 @@ absl::Status RunSweepCommand(const CommandContext& context, const ParsedArgs& ar
     absl::StatusOr<std::string> id = register_on(registration->name());
     if (!id.ok()) return id.status();
     hull_id = *id;
+  }
+  // What every case shares (hull, dt, K, duration, seed, modes, points, ...): a summary made
+  // with other settings is not resumed.
+  absl::StatusOr<v1::RunRequest> common = SweepRunRequest(hull_id, args, *plan, plan->cases[0]);
+  if (!common.ok()) return common.status();
+  common->mutable_tables()->clear_speed_m_s();
+  common->clear_heading_deg();
+  common->mutable_sea()->mutable_jonswap()->clear_hs_m();
+  common->mutable_sea()->mutable_jonswap()->clear_tp_s();
+  const std::string settings = common->ShortDebugString();
+  if (!rows.empty() || !header.empty()) {
+    if (file_settings != settings) {
+      return absl::FailedPreconditionError(absl::StrFormat(
+          "%s holds a sweep with other settings (%s); this sweep's are (%s): give another --out",
+          plan->out, file_settings.empty() ? "none recorded" : file_settings, settings));
+    }
   }
   const std::size_t resumed = rows.size();
   std::printf("sweep: %zu cases, %zu already in %s, concurrency %d\n", plan->cases.size(), resumed,
@@ -216,14 +245,33 @@ absl::Status RunSweepCommand(const CommandContext& context, const ParsedArgs& ar
       absl::Status failed = absl::OkStatus();
       const std::string route = SweepRoutingKey(hull_id, c.speed_kn);
       if (define) {
-        // Once per route, before its first run (idempotent, so a race of two workers on one
-        // route registers twice and changes nothing).
+        // Once per route, before its first run: the first worker on a route registers, the
+        // others wait for its outcome; a failed registration is forgotten, so the next case on
+        // that route tries again.
+        std::shared_future<absl::Status> outcome;
+        std::promise<absl::Status> mine;
         bool first = false;
         {
           std::lock_guard<std::mutex> lock(mutex);
-          first = registered.insert(route).second;
+          auto it = registered.find(route);
+          first = it == registered.end();
+          if (first) it = registered.emplace(route, mine.get_future().share()).first;
+          outcome = it->second;
         }
-        if (first) failed = register_on(route).status();
+        if (first) {
+          absl::Status s;
+          for (int attempt = 1; attempt <= kMaxAttempts; ++attempt) {
+            s = register_on(route).status();
+            if (s.ok() || !Retryable(s) || attempt == kMaxAttempts) break;
+            std::this_thread::sleep_for(std::chrono::seconds(RetryAfterSeconds(std::string(s.message()), 2)));
+          }
+          if (!s.ok()) {
+            std::lock_guard<std::mutex> lock(mutex);
+            registered.erase(route);
+          }
+          mine.set_value(s);
+        }
+        failed = outcome.get();
       }
       absl::StatusOr<CaseResult> result = absl::UnknownError("not run");
       absl::StatusOr<v1::RunRequest> request = SweepRunRequest(hull_id, args, *plan, c);
@@ -249,7 +297,7 @@ absl::Status RunSweepCommand(const CommandContext& context, const ParsedArgs& ar
         const std::string h = Header(*result);
         if (header.empty()) {
           header = h;
-          append << header << "\n";
+          append << kSettingsLine << settings << "\n" << header << "\n";
         }
         if (h != header) {
           failures.push_back(absl::StrFormat("%s: its channels differ from the summary's", SweepCaseKey(c)));
@@ -274,6 +322,7 @@ absl::Status RunSweepCommand(const CommandContext& context, const ParsedArgs& ar
       "# std / significant amplitude in each channel's unit (m, rad, m/s^2); std ratio per metre of wave std\n",
       hull_id,
       plan->gamma ? absl::StrFormat(", gamma %g", *plan->gamma) : std::string());
+  text += kSettingsLine + settings + "\n";
   if (!header.empty()) text += header + "\n";
   for (const auto& [i, row] : rows) text += row + "\n";
   if (absl::Status s = WriteAtomically(plan->out, text); !s.ok()) return s;

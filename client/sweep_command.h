@@ -10,9 +10,11 @@
 //
 // Each finished case is appended to FILE at once (so an interrupted sweep keeps its rows) and
 // the file is rewritten in grid order at the end; a new sweep with the same FILE skips the cases
-// already in it, and cases whose runs the server stored are answered from its store. A run
-// refused with RESOURCE_EXHAUSTED or UNAVAILABLE is retried (the server's "retry after N s",
-// else 2 s; at most 30 attempts). The command fails, after finishing the others, when a case
+// already in it (FILE records the settings every case shares, "# sweep settings: ...", and a
+// sweep with other settings refuses it), and cases whose runs the server stored are answered
+// from its store. A call refused because the server is busy (UNAVAILABLE, or RESOURCE_EXHAUSTED
+// with a "retry after N s") is retried after that time (else 2 s; at most 30 attempts); a
+// request over a server limit is not. The command fails, after finishing the others, when a case
 // failed; the message lists them.
 
 #include "absl/status/status.h"

@@ -17,8 +17,11 @@ done
 out=build-fuzz
 CC=clang CXX=clang++ cmake -S . -B "$out" -DCMAKE_BUILD_TYPE=Release -DSEAWAY_FUZZ=ON \
   -DSEAWAY_BUILD_TESTS=OFF -DSEAWAY_BUILD_BENCHMARKS=OFF -DSEAWAY_NATIVE=OFF >/dev/null
-cmake --build "$out" -j"$(nproc)" --target mesh_reader_fuzzer request_fuzzer 2>&1 | grep -E "error|warning: unused" || true
-[ -x "$out/fuzz/mesh_reader_fuzzer" ] && [ -x "$out/fuzz/request_fuzzer" ] || { echo "fuzz: build failed" >&2; exit 1; }
+if ! cmake --build "$out" -j"$(nproc)" --target mesh_reader_fuzzer request_fuzzer >"$out/build.log" 2>&1; then
+  echo "fuzz: build failed ($out/build.log):" >&2
+  grep -E "error" "$out/build.log" | head -n 10 >&2
+  exit 1
+fi
 
 # Seed corpora (rebuilt each time; libFuzzer adds what it finds to the first directory).
 rm -rf "$out/corpus" && mkdir -p "$out/corpus/mesh_reader" "$out/corpus/request" "$out/artifacts"

@@ -6,6 +6,7 @@
 #include "server/hydrodynamics_conversions.h"
 #include "server/job_admission.h"
 #include "server/call_auth.h"
+#include "server/coefficient_request.h"
 #include "server/request_log.h"
 #include "server/status_mapping.h"
 #include "server/stored_hull.h"
@@ -73,6 +74,13 @@ grpc::Status HydrodynamicsServiceImpl::ComputeCoefficients(
     grpc::ServerWriter<v1::ComputeCoefficientsResponse>* writer) {
   RequestLog log("ComputeCoefficients", context);
   if (grpc::Status a = Authorize(auth_, *context); !a.ok()) return log.Done(a);
+  // Malformed requests are refused before they queue (the calculator validates again).
+  if (absl::StatusOr<TableRequest> t = ValidateTableSettings(request->tables()); !t.ok()) {
+    return log.Done(ToGrpcStatus(t.status()));
+  }
+  if (absl::StatusOr<CoefficientGrid> g = ValidateCoefficientGrid(*request); !g.ok()) {
+    return log.Done(ToGrpcStatus(g.status()));
+  }
   absl::StatusOr<JobGate::Ticket> worker = AdmitJob(gate_, "coefficients", context);
   if (!worker.ok()) return log.Done(ToGrpcStatus(worker.status()));
   absl::StatusOr<v1::Coefficients> result =

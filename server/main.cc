@@ -2,7 +2,10 @@
 #include <grpcpp/grpcpp.h>
 #include <grpcpp/health_check_service_interface.h>
 #include <grpcpp/resource_quota.h>
+#include <fcntl.h>
 #include <signal.h>
+#include <sys/file.h>
+#include <unistd.h>
 
 #include <chrono>
 #include <cstdio>
@@ -96,6 +99,15 @@ int main(int argc, char** argv) {
   std::error_code ec;
   std::filesystem::create_directories(options->data_dir, ec);
   if (ec) return Fail("cannot create --data-dir " + options->data_dir + ": " + ec.message());
+  // One server per data directory: an exclusive lock held for the life of the process (before
+  // anything is checked or cleaned up, so a second server never touches the first one's files).
+  const std::string lock_path = (std::filesystem::path(options->data_dir) / "seaway.lock").string();
+  const int lock_fd = ::open(lock_path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+  if (lock_fd < 0 || ::flock(lock_fd, LOCK_EX | LOCK_NB) != 0) {
+    return Fail("--data-dir " + options->data_dir + ": " +
+                (lock_fd < 0 ? std::string("cannot create ") + lock_path
+                             : std::string("another seaway-server is using it (") + lock_path + " is locked)"));
+  }
   const std::string db_path = (std::filesystem::path(options->data_dir) / "seaway.sqlite").string();
   auto database = seaway::storage::Database::Open(db_path);
   if (!database.ok()) return Fail(std::string(database.status().message()));

@@ -9,6 +9,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <chrono>
 #include <cstring>
 
 #include "absl/strings/numbers.h"
@@ -111,22 +112,29 @@ void MetricsHttpServer::Serve() {
 }
 
 void MetricsHttpServer::Answer(int connection) {
-  timeval timeout{2, 0};
-  setsockopt(connection, SOL_SOCKET, SO_RCVTIMEO, &timeout, sizeof(timeout));
-  setsockopt(connection, SOL_SOCKET, SO_SNDTIMEO, &timeout, sizeof(timeout));
+  // One deadline for the whole connection (reading and writing), however slowly it trickles.
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(2);
+  auto wait_for = [&](short events) {
+    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(
+        deadline - std::chrono::steady_clock::now()).count();
+    if (left <= 0) return false;
+    pollfd p{connection, events, 0};
+    return poll(&p, 1, static_cast<int>(left)) == 1 && (p.revents & events) != 0;
+  };
   std::string request;
   char buffer[1024];
   while (request.find("\r\n\r\n") == std::string::npos && request.size() < kMaxRequestBytes) {
-    const ssize_t n = recv(connection, buffer, sizeof(buffer), 0);
-    if (n <= 0) break;  // closed, timed out or failed: answer what arrived
+    if (!wait_for(POLLIN)) break;  // past the deadline: answer what arrived
+    const ssize_t n = recv(connection, buffer, sizeof(buffer), MSG_DONTWAIT);
+    if (n <= 0) break;             // closed or failed
     request.append(buffer, static_cast<std::size_t>(n));
   }
   const std::string reply = request.size() >= kMaxRequestBytes
                                 ? MetricsHttpReply("", render_)  // oversized: 400
                                 : MetricsHttpReply(request, render_);
   std::size_t sent = 0;
-  while (sent < reply.size()) {
-    const ssize_t n = send(connection, reply.data() + sent, reply.size() - sent, MSG_NOSIGNAL);
+  while (sent < reply.size() && wait_for(POLLOUT)) {
+    const ssize_t n = send(connection, reply.data() + sent, reply.size() - sent, MSG_NOSIGNAL | MSG_DONTWAIT);
     if (n <= 0) break;
     sent += static_cast<std::size_t>(n);
   }

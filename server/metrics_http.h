@@ -3,9 +3,9 @@
 //   GET /metrics  -> 200, Content-Type text/plain; version=0.0.4, body = render()
 //   GET /healthz  -> 200 "ok"
 //   other paths   -> 404; other methods -> 405; a malformed or oversized request -> 400.
-// One thread serves one connection at a time; each connection has a 2 s read and write timeout
-// and a request is at most 8 KiB, so a stuck or hostile scraper holds the thread for at most a
-// few seconds and never grows memory. Plain HTTP: keep it on loopback or a private network.
+// One thread serves one connection at a time; each connection gets 2 s in all to send its
+// request (at most 8 KiB) and take the reply, so a stuck or hostile scraper holds the thread for
+// at most 2 s and never grows memory. Plain HTTP: keep it on loopback or a private network.
 
 #include <atomic>
 #include <functional>

@@ -19,11 +19,20 @@ grpc::Status RequestLog::Done(const grpc::Status& status, std::string_view detai
   const std::string code_name =
       absl::StatusCodeToString(static_cast<absl::StatusCode>(status.error_code()));
   const std::string peer = context_ != nullptr ? context_->peer() : "-";
-  std::string line = absl::StrFormat("%s %s %s %.1fms", method_, peer, code_name, ms);
-  if (!status.ok()) absl::StrAppend(&line, " ", status.error_message());
+  std::string line = absl::StrFormat("method=%s peer=%s code=%s ms=%.1f", method_, peer, code_name, ms);
+  if (!status.ok()) absl::StrAppend(&line, " error=", QuotedLogValue(status.error_message()));
   if (!detail.empty()) absl::StrAppend(&line, " ", std::string(detail));
   LogLine(line);
   return status;
+}
+
+std::string QuotedLogValue(std::string_view text) {
+  std::string out = "\"";
+  for (const char c : text) {
+    if (c == '"' || c == '\\') out += '\\';
+    out += c == '\n' ? ' ' : c;
+  }
+  return out + "\"";
 }
 
 void LogLine(std::string_view text) {

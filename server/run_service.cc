@@ -6,6 +6,7 @@
 #include "absl/strings/str_format.h"
 #include "server/job_admission.h"
 #include "server/call_auth.h"
+#include "server/calm_water_request.h"
 #include "server/request_log.h"
 #include "server/status_mapping.h"
 
@@ -68,6 +69,10 @@ grpc::Status RunServiceImpl::CalmWater(grpc::ServerContext* context,
                                        grpc::ServerWriter<v1::CalmWaterResponse>* writer) {
   RequestLog log("CalmWater", context);
   if (grpc::Status a = Authorize(auth_, *context); !a.ok()) return log.Done(a);
+  // Malformed requests are refused before they queue (the coordinator validates again).
+  if (absl::StatusOr<CalmWaterSpec> spec = ValidateCalmWaterRequest(*request); !spec.ok()) {
+    return log.Done(ToGrpcStatus(spec.status()));
+  }
   absl::StatusOr<JobGate::Ticket> worker = AdmitJob(gate_, "calm water", context);
   if (!worker.ok()) return log.Done(ToGrpcStatus(worker.status()));
   GrpcCalmWaterStream stream(context, writer);

@@ -2,6 +2,9 @@
 
 #include <grpcpp/security/server_credentials.h>
 
+#include <arpa/inet.h>
+#include <netinet/in.h>
+
 #include <fstream>
 #include <sstream>
 
@@ -27,18 +30,22 @@ absl::StatusOr<std::string> ReadPem(const char* flag, const std::string& path) {
 
 bool IsLoopbackListen(const std::string& listen) {
   const std::string host = listen.substr(0, listen.rfind(':'));
-  return host == "localhost" || host == "[::1]" || host.rfind("127.", 0) == 0;
+  if (host == "localhost" || host == "[::1]") return true;
+  in_addr a{};
+  return inet_pton(AF_INET, host.c_str(), &a) == 1 && (ntohl(a.s_addr) >> 24) == 127;
 }
 
 absl::StatusOr<std::shared_ptr<grpc::ServerCredentials>> MakeServerCredentials(
     const ServerOptions& options) {
   const bool tls = !options.tls_cert.empty();
-  if (!tls && options.token_file.empty() && !options.allow_insecure_remote &&
-      !IsLoopbackListen(options.listen)) {
+  // Beyond loopback a caller must be identified: a token, or client certificates.
+  const bool authenticated = !options.token_file.empty() || !options.tls_client_ca.empty();
+  if (!authenticated && !options.allow_insecure_remote && !IsLoopbackListen(options.listen)) {
     return absl::FailedPreconditionError(absl::StrFormat(
-        "--listen %s is beyond loopback, and the port has neither TLS (--tls-cert, --tls-key) nor a "
-        "token (--token-file); give one, or --allow-insecure-remote to serve it open anyway",
-        options.listen));
+        "--listen %s is beyond loopback, and the port identifies no caller: give a token "
+        "(--token-file) or client certificates (--tls-cert, --tls-key, --tls-client-ca), or "
+        "--allow-insecure-remote to serve it %s anyway",
+        options.listen, tls ? "without authentication" : "open (neither TLS nor a token)"));
   }
   if (!tls) return grpc::InsecureServerCredentials();
   absl::StatusOr<std::string> cert = ReadPem("--tls-cert", options.tls_cert);
@@ -63,8 +70,10 @@ std::string SecuritySummary(const ServerOptions& options) {
                       : "plain text (no TLS)";
   s += token ? ", bearer token required" : ", no token";
   if (!IsLoopbackListen(options.listen)) {
+    const bool client_certs = !options.tls_client_ca.empty();
     if (!tls && !token) s += "; warning: open to the network without TLS or authentication";
     else if (!tls) s += "; warning: the token travels in clear text without TLS";
+    else if (!token && !client_certs) s += "; warning: TLS without authentication (any caller is served)";
   }
   return "security: " + s;
 }

@@ -34,7 +34,10 @@ int FuzzRequest(const std::uint8_t* data, std::size_t size) {
       absl::StatusOr<server::RunSpec> spec = server::ValidateRunRequest(r);
       RequireMessage(spec.status());
       if (spec.ok()) {
-        RequireMessage(server::CheckRunLimits(*spec, server::RunLimits{}));
+        server::RunLimits small;  // low enough that the limit checks take both branches
+        small.max_steps = 1000;
+        small.max_components = 50;
+        RequireMessage(server::CheckRunLimits(*spec, small));
         const std::string id(64, 'a');
         (void)server::CanonicalRunRequest(*spec, id);
         (void)server::RunKeyText(*spec, id, 9.81, 1, 1);

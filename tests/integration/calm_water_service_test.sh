@@ -19,7 +19,6 @@ trap cleanup EXIT
 source "$(dirname "$0")/server_lifecycle.sh"
 
 sw() { "$CLIENT_BIN" --timeout 240 "$@"; }
-json_string() { grep -o "\"$1\":\"[^\"]*\"" | head -n 1 | cut -d'"' -f4; }
 json_field() { grep -o "\"$1\":[^,}]*" | head -n 1 | cut -d: -f2; }
 expect_error() {  # expect_error CODE TEXT ARGS...: the command fails with CODE and mentions TEXT
   local code=$1 text=$2

@@ -14,7 +14,6 @@ trap 'kill -KILL ${SERVER_PID:-0} 2>/dev/null; jobs -p | xargs -r kill -KILL 2>/
 source "$(dirname "$0")/server_lifecycle.sh"
 command -v sqlite3 >/dev/null || fail "the sqlite3 tool is needed (scripts/install-deps.sh installs it)"
 sw() { "$CLIENT_BIN" --timeout 60 "$@"; }
-json_string() { grep -o "\"$1\":\"[^\"]*\"" | head -n 1 | cut -d'"' -f4; }
 KILLS=${SEAWAY_CRASH_KILLS:-12}
 RANDOM=20261225  # a fixed sequence of kill moments
 
@@ -34,7 +33,10 @@ for k in $(seq 1 "$KILLS"); do
   kill -KILL "$SERVER_PID"
   wait "$SERVER_PID" 2>/dev/null
   wait  # the clients end with an error (or finished before the kill)
-  check=$(sqlite3 "$WORK/data/seaway.sqlite" "PRAGMA integrity_check;" 2>&1)
+  # On a copy: opening the file itself would recover and checkpoint its WAL, and the restart
+  # below would no longer start from what the kill left.
+  rm -rf "$WORK/check" && mkdir "$WORK/check" && cp "$WORK/data/seaway.sqlite"* "$WORK/check/"
+  check=$(sqlite3 "$WORK/check/seaway.sqlite" "PRAGMA integrity_check;" 2>&1)
   [ "$check" = "ok" ] || fail "kill $k: integrity_check: $check"
   start_server "$WORK/data"
   left=$(find "$WORK/data/tables" -name '*.tmp-*' 2>/dev/null | wc -l)

@@ -12,9 +12,21 @@ trap 'kill -KILL ${SERVER_PID:-0} ${BUILD_PID:-0} ${QUEUED_PID:-0} 2>/dev/null; 
 source "$(dirname "$0")/server_lifecycle.sh"
 
 sw() { "$CLIENT_BIN" --timeout 120 "$@"; }
-json_string() { grep -o "\"$1\":\"[^\"]*\"" | head -n 1 | cut -d'"' -f4; }
 
-start_server "$WORK/data" --workers 1 --queue 1 --retry-after-s 7
+start_server "$WORK/data" --workers 1 --queue 1 --retry-after-s 7 \
+  --metrics-listen 127.0.0.1:0 --metrics-port-file "$WORK/mport"
+for _ in $(seq 1 50); do [ -s "$WORK/mport" ] && break; sleep 0.1; done
+# gauge NAME: the job queue's value from the metrics page.
+gauge() {
+  local page
+  page=$(exec 3<>"/dev/tcp/127.0.0.1/$(cat "$WORK/mport")"; printf 'GET /metrics HTTP/1.0\r\n\r\n' >&3; cat <&3)
+  echo "$page" | tr -d '\r' | grep "^$1 " | awk '{print $2}'
+}
+# wait_gauge NAME VALUE: until the metric shows VALUE (at most 20 s).
+wait_gauge() {
+  for _ in $(seq 1 200); do [ "$(gauge "$1")" = "$2" ] && return 0; sleep 0.1; done
+  fail "$1 never reached $2 (now $(gauge "$1"))"
+}
 grep -q "workers 1, queue 1" "$WORK/server.log" || fail "start-up line does not give the limits"
 out=$(sw --json hull add wigley --builtin "wigley:model=III,panels=800" --gyradius 0.3,0.75,0.75) \
   || fail "hull add: $out"
@@ -24,15 +36,17 @@ HULL=$(echo "$out" | json_string id)
 # worker through the checks below (each asserts the build is still running).
 TABLES=(--dt 0.05 --memory-steps 100)
 
-sw prepare "$HULL" --speed-kn 4 "${TABLES[@]}" >"$WORK/build.out" 2>&1 &
+# The clients run directly in the background (not through a shell function), so the trap's
+# kill reaches them.
+"$CLIENT_BIN" --timeout 120 prepare "$HULL" --speed-kn 4 "${TABLES[@]}" >"$WORK/build.out" 2>&1 &
 BUILD_PID=$!
-sleep 1.5
-kill -0 "$BUILD_PID" 2>/dev/null || fail "the first build ended within 1.5 s: $(cat "$WORK/build.out")"
+wait_gauge seaway_jobs_running 1
+kill -0 "$BUILD_PID" 2>/dev/null || fail "the first build ended at once: $(cat "$WORK/build.out")"
 
 # Queued behind it with a 3 s deadline: waits, then DEADLINE_EXCEEDED at the client.
 "$CLIENT_BIN" --timeout 3 prepare "$HULL" --speed-kn 5 "${TABLES[@]}" >"$WORK/queued.out" 2>&1 &
 QUEUED_PID=$!
-sleep 0.7
+wait_gauge seaway_jobs_waiting 1
 kill -0 "$QUEUED_PID" 2>/dev/null || fail "the queued build did not wait: $(cat "$WORK/queued.out")"
 
 # The queue is full: refused at once, naming the limits and the retry hint.
@@ -53,6 +67,8 @@ kill -0 "$BUILD_PID" 2>/dev/null || fail "the first build ended before the check
 
 wait "$QUEUED_PID"
 [ $? -ne 0 ] || fail "the queued build succeeded within its 3 s deadline"
+wait_gauge seaway_jobs_waiting 0  # it left the queue
+[ "$(gauge seaway_jobs_abandoned_total)" = 1 ] || fail "abandoned jobs: $(gauge seaway_jobs_abandoned_total)"
 grep -q DEADLINE_EXCEEDED "$WORK/queued.out" || fail "queued build: $(cat "$WORK/queued.out")"
 wait "$BUILD_PID" || fail "the first build failed: $(cat "$WORK/build.out")"
 grep -q "^tables newly built" "$WORK/build.out" || fail "first build: $(cat "$WORK/build.out")"

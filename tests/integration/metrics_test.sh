@@ -12,7 +12,6 @@ trap 'kill -KILL ${SERVER_PID:-0} 2>/dev/null; rm -rf "$WORK"' EXIT
 source "$(dirname "$0")/server_lifecycle.sh"
 
 sw() { "$CLIENT_BIN" --timeout 60 "$@"; }
-json_string() { grep -o "\"$1\":\"[^\"]*\"" | head -n 1 | cut -d'"' -f4; }
 # http_get PORT PATH: the raw reply (status line, headers, body).
 http_get() {
   exec 3<>"/dev/tcp/127.0.0.1/$1" || fail "cannot connect to the metrics port $1"

@@ -13,15 +13,6 @@ WORK=$(mktemp -d)
 trap 'kill -KILL ${SERVER_PID:-0} 2>/dev/null; rm -rf "$WORK"' EXIT
 source "$(dirname "$0")/server_lifecycle.sh"
 sw() { "$CLIENT_BIN" --timeout 60 "$@"; }
-json_string() { grep -o "\"$1\":\"[^\"]*\"" | head -n 1 | cut -d'"' -f4; }
-expect_error() {  # expect_error CODE TEXT ARGS...
-  local code=$1 text=$2
-  shift 2
-  local err
-  err=$(sw "$@" 2>&1) && fail "accepted: $*"
-  echo "$err" | grep -q "$code" || fail "$*: expected $code, got: $err"
-  echo "$err" | grep -q -- "$text" || fail "$*: message does not mention '$text': $err"
-}
 
 start_server "$WORK/data" --max-panels 150 --max-mesh-mib 1 --max-run-steps 100 --max-wave-components 50
 out=$(sw --json hull add w3 --builtin "wigley:model=III,panels=100" --gyradius 0.3,0.75,0.75) || fail "hull add: $out"

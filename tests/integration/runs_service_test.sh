@@ -19,7 +19,6 @@ trap cleanup EXIT
 source "$(dirname "$0")/server_lifecycle.sh"
 
 sw() { "$CLIENT_BIN" --timeout 120 "$@"; }
-json_string() { grep -o "\"$1\":\"[^\"]*\"" | head -n 1 | cut -d'"' -f4; }
 json_bool() { grep -o "\"$1\":[a-z]*" | head -n 1 | cut -d: -f2; }
 expect_error() {  # expect_error CODE TEXT ARGS...: the command fails with CODE and mentions TEXT
   local code=$1 text=$2
@@ -93,7 +92,7 @@ json=$(sw --json run "$SHORT" "${TABLES[@]}" "${REGULAR[@]}" 2>/dev/null) || fai
 [ "$(echo "$json" | json_bool cached)" = "true" ] || fail "json cached: $json"
 [ "$(echo "$json" | json_bool stored)" = "true" ] || fail "json stored: $json"
 echo "$json" | grep -q '"name":"accel_z_bow","unit":"m/s^2"' || fail "json statistics: $json"
-grep -q "Run .* OK .*run=${RUN:0:12} cached=1" "$WORK/server.log" || fail "no cached log line"
+grep -q "method=Run .*code=OK .*run=${RUN:0:12} cached=1" "$WORK/server.log" || fail "no cached log line"
 
 # --- list (with filters), show, export ---
 [ "$(stored_runs)" -eq 1 ] || fail "expected one stored run"
@@ -191,7 +190,7 @@ expect_error INVALID_ARGUMENT "segment_samples = 4: allowed [8, 101]" \
 expect_error INVALID_ARGUMENT "transient_s = 99: allowed finite in [0, 4.95] s" \
   runs peaks "${RUN:0:10}" --transient 99
 expect_error NOT_FOUND "not found" runs spectrum 0123456789abcdef
-grep -q "AnalyseRun .* OK .*run=${RUN:0:12} channels=1 samples=101" "$WORK/server.log" \
+grep -q "method=AnalyseRun .*code=OK .*run=${RUN:0:12} channels=1 samples=101" "$WORK/server.log" \
   || fail "no AnalyseRun log line"
 [ "$(stored_runs)" -eq 1 ] || fail "the analysis stored a run"
 
@@ -228,10 +227,10 @@ kill -TERM "$LONG_PID"
 wait "$LONG_PID" 2>/dev/null
 LONG_PID=
 for _ in $(seq 1 100); do
-  grep -q "Run .* CANCELLED" "$WORK/server.log" && break
+  grep -q "method=Run .*code=CANCELLED" "$WORK/server.log" && break
   sleep 0.1
 done
-grep -q "Run .* CANCELLED" "$WORK/server.log" || fail "the server did not stop the cancelled run"
+grep -q "method=Run .*code=CANCELLED" "$WORK/server.log" || fail "the server did not stop the cancelled run"
 [ "$(stored_runs)" -eq 3 ] || fail "the cancelled run was stored"
 [ "$(count --tp 1.5 --heading 180)" -eq 1 ] || fail "the cancelled run is listed"
 

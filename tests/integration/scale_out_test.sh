@@ -139,4 +139,8 @@ out=$(sw sweep w3 "${HULL_ARGS[@]}" --speed-kn "$(IFS=,; echo "${SPEEDS[*]}")" "
 cut -d, -f1-5 "$WORK/summary.csv" | grep '^[0-9]' | sort >"$WORK/a"
 cut -d, -f1-5 "$WORK/again.csv" | grep '^[0-9]' | sort >"$WORK/b"
 cmp -s "$WORK/a" "$WORK/b" || fail "the second sweep's run ids differ"
+# The summary records the shared settings: a sweep with others does not resume into it.
+err=$(sw sweep w3 "${HULL_ARGS[@]}" --speed-kn 2 --heading 180 --jonswap-grid hs=0.02,tp=1.5 \
+  --duration 5 --dt 0.05 --memory-steps 40 --out "$WORK/summary.csv" 2>&1) && fail "resumed a summary of other settings"
+echo "$err" | grep -q "holds a sweep with other settings" || fail "other settings: $err"
 echo "PASS"

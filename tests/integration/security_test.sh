@@ -12,13 +12,13 @@ set -u
 SERVER_BIN=$1
 CLIENT_BIN=$2
 WORK=$(mktemp -d)
-trap 'kill -KILL ${SERVER_PID:-0} ${OPEN_PID:-0} 2>/dev/null; rm -rf "$WORK"' EXIT
+trap 'kill -KILL ${SERVER_PID:-0} ${OPEN_PID:-0} ${FIRST_PID:-0} 2>/dev/null; rm -rf "$WORK"' EXIT
 source "$(dirname "$0")/server_lifecycle.sh"
 sw() { "$CLIENT_BIN" --timeout 20 "$@"; }
 
 # --- refusal beyond loopback ---
 err=$("$SERVER_BIN" --listen 0.0.0.0:0 --data-dir "$WORK/d0" 2>&1) && fail "an open remote port started"
-echo "$err" | grep -q "beyond loopback.*neither TLS.*nor a token.*--allow-insecure-remote" \
+echo "$err" | grep -q "beyond loopback, and the port identifies no caller.*--allow-insecure-remote" \
   || fail "refusal message: $err"
 "$SERVER_BIN" --listen 0.0.0.0:0 --data-dir "$WORK/d0" --allow-insecure-remote \
   --port-file "$WORK/open_port" >"$WORK/open.log" 2>&1 &
@@ -62,6 +62,17 @@ cd - >/dev/null
 err=$("$SERVER_BIN" --listen 127.0.0.1:0 --data-dir "$WORK/d2" --tls-cert "$WORK/server.pem" \
   --tls-key "$WORK/san.ext" 2>&1) && fail "a key file that is not PEM was accepted"
 echo "$err" | grep -q "tls-key .*san.ext: not a PEM file" || fail "bad key message: $err"
+# TLS alone (no token, no client certificates) identifies no caller: refused beyond loopback.
+err=$("$SERVER_BIN" --listen 0.0.0.0:0 --data-dir "$WORK/d3" --tls-cert "$WORK/server.pem" \
+  --tls-key "$WORK/server.key" 2>&1) && fail "TLS without authentication started beyond loopback"
+echo "$err" | grep -q "identifies no caller.*without authentication anyway" || fail "TLS-only message: $err"
+# A second server on a data directory in use is refused (the first keeps its files).
+"$SERVER_BIN" --listen 127.0.0.1:0 --data-dir "$WORK/d4" --port-file "$WORK/p4" >"$WORK/first.log" 2>&1 &
+FIRST_PID=$!
+for _ in $(seq 1 100); do [ -s "$WORK/p4" ] && break; sleep 0.1; done
+err=$("$SERVER_BIN" --listen 127.0.0.1:0 --data-dir "$WORK/d4" 2>&1) && fail "a second server shared a data directory"
+echo "$err" | grep -q "another seaway-server is using it" || fail "second server message: $err"
+kill -TERM "$FIRST_PID"; wait "$FIRST_PID"
 # start_server's health probe speaks plain text; start by hand and probe with TLS.
 rm -f "$WORK/port"
 "$SERVER_BIN" --listen 127.0.0.1:0 --data-dir "$WORK/d2" --port-file "$WORK/port" \

@@ -1,6 +1,6 @@
 # Helpers for integration tests: start/stop a real seaway-server on a free loopback port with
 # its own temporary data directory. Source this file; it defines start_server, stop_server,
-# fail, and expects SERVER_BIN, CLIENT_BIN and WORK to be set.
+# fail, json_string, expect_error, and expects SERVER_BIN, CLIENT_BIN and WORK to be set.
 
 fail() {
   echo "FAIL: $*" >&2
@@ -48,4 +48,18 @@ stop_server() {
   wait "$SERVER_PID"
   local rc=$?
   [ "$rc" -eq 0 ] || fail "server exited with status $rc after SIGTERM"
+}
+
+# json_string KEY: the first "KEY":"value" string of the JSON on stdin.
+json_string() { grep -o "\"$1\":\"[^\"]*\"" | head -n 1 | cut -d'"' -f4; }
+
+# expect_error CODE TEXT ARGS...: `sw ARGS` (the test's client function) fails with CODE and
+# its message mentions TEXT.
+expect_error() {
+  local code=$1 text=$2
+  shift 2
+  local err
+  err=$(sw "$@" 2>&1) && fail "accepted: $*"
+  echo "$err" | grep -q "$code" || fail "$*: expected $code, got: $err"
+  echo "$err" | grep -q -- "$text" || fail "$*: message does not mention '$text': $err"
 }

@@ -12,7 +12,6 @@ trap 'kill -KILL ${SERVER_PID:-0} 2>/dev/null; rm -rf "$WORK"' EXIT
 source "$(dirname "$0")/server_lifecycle.sh"
 
 sw() { "$CLIENT_BIN" --timeout 60 "$@"; }
-json_string() { grep -o "\"$1\":\"[^\"]*\"" | head -n 1 | cut -d'"' -f4; }
 # Small and quick: a 40-panel hemisphere, K = 20 at dt = 0.1 s (a few seconds to build).
 TABLES=(--speed-kn 2 --dt 0.1 --memory-steps 20)
 table_files() { find "$WORK/data/tables" -name '*.smt' 2>/dev/null | wc -l; }
@@ -25,14 +24,6 @@ HULL=$(echo "$out" | json_string id)
 SHORT=${HULL:0:10}
 
 # --- invalid requests: INVALID_ARGUMENT naming the field, NOT_FOUND, nothing written ---
-expect_error() {  # expect_error CODE TEXT ARGS...: the command fails with CODE and mentions TEXT
-  local code=$1 text=$2
-  shift 2
-  local err
-  err=$(sw "$@" 2>&1) && fail "accepted: $*"
-  echo "$err" | grep -q "$code" || fail "$*: expected $code, got: $err"
-  echo "$err" | grep -q -- "$text" || fail "$*: message does not mention '$text': $err"
-}
 expect_error INVALID_ARGUMENT "tables.time_step_s = 0" prepare "$SHORT" --speed-kn 2 --dt 0
 expect_error INVALID_ARGUMENT "tables.memory_steps = 0: allowed 1..100000" \
   prepare "$SHORT" --speed-kn 2 --memory-steps 0

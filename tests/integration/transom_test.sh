@@ -20,7 +20,6 @@ source "$(dirname "$0")/server_lifecycle.sh"
 sw() { "$CLIENT_BIN" --timeout 60 "$@"; }
 transom_json() { grep -o '"transom":{[^}]*}'; }  # the transom object of a hull's JSON
 json_number() { grep -o "\"$1\":[^,}]*" | head -n 1 | cut -d: -f2; }
-json_string() { grep -o "\"$1\":\"[^\"]*\"" | head -n 1 | cut -d'"' -f4; }
 # within A B ABS: |A - B| <= ABS
 within() { awk -v a="$1" -v b="$2" -v e="$3" 'BEGIN { d = a - b; if (d < 0) d = -d; exit !(d <= e) }'; }
 # vtk_array NAME FILE: the values of the legacy VTK cell array NAME, one per line.
