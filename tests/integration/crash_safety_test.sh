@@ -59,6 +59,15 @@ done
 for s in "${speeds[@]}"; do
   p=$(sw prepare "$HULL" --speed-kn "$s" --dt 0.05 --memory-steps 40) || fail "prepare $s kn after the kills: $p"
 done
+# A temporary table file as an interrupted write leaves it (NAME.smt.tmp-XXXXXX, never renamed):
+# the next start removes it and says so, and it is never loaded (its speed still prepares).
+kill -KILL "$SERVER_PID"; wait "$SERVER_PID" 2>/dev/null
+some=$(find "$WORK/data/tables" -name '*.smt' | head -n 1)
+head -c 1000 "$some" >"$some.tmp-Ab12Cd"
+start_server "$WORK/data"
+[ ! -e "$some.tmp-Ab12Cd" ] || fail "the temporary file of an interrupted write survived a start"
+grep -q "removed [1-9][0-9]* temporary table file(s) of interrupted writes" "$WORK/server.log" \
+  || fail "the start did not report removing the temporary file"
 echo "$KILLS kills; ${#finished[@]} runs finished and kept; restarts that removed an interrupted" \
   "table write: $(grep -c 'temporary table file(s) of interrupted writes' "$WORK/server.log")"
 [ "${#finished[@]}" -ge 1 ] || fail "no run ever finished (the kill moments are too early to test much)"
