@@ -14,10 +14,18 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <cstdlib>
+
+#include "absl/status/status.h"
 
 namespace seaway::fuzz {
 
 int FuzzMeshReader(const std::uint8_t* data, std::size_t size);
 int FuzzRequest(const std::uint8_t* data, std::size_t size);
+
+// Aborts (a finding) when `s` is an error without a message: users are shown the message.
+inline void RequireMessage(const absl::Status& s) {
+  if (!s.ok() && s.message().empty()) std::abort();
+}
 
 }  // namespace seaway::fuzz

@@ -7,15 +7,6 @@
 #include "core/mesh/io/mesh_format.h"
 
 namespace seaway::fuzz {
-namespace {
-
-// A status that is an error must say something (the callers show it to users).
-void RequireMessage(const absl::Status& s) {
-  if (!s.ok() && s.message().empty()) std::abort();
-}
-
-}  // namespace
-
 int FuzzMeshReader(const std::uint8_t* data, std::size_t size) {
   if (size == 0) return 0;
   constexpr mesh::MeshFileFormat kFormats[] = {mesh::MeshFileFormat::kGdf, mesh::MeshFileFormat::kNemoh,

@@ -14,15 +14,6 @@
 #include "server/table_settings.h"
 
 namespace seaway::fuzz {
-namespace {
-
-// A status that is an error must say something (the callers show it to users).
-void RequireMessage(const absl::Status& s) {
-  if (!s.ok() && s.message().empty()) std::abort();
-}
-
-}  // namespace
-
 int FuzzRequest(const std::uint8_t* data, std::size_t size) {
   if (size == 0) return 0;
   const void* wire = data + 1;
