@@ -61,8 +61,6 @@ awk -v secs="$seconds" '
            "second-half peak minus first-half peak: %+.1f MB\n",
            m[start] / 1024, peak / 1024, m[n] / 1024, n - start + 1, (p2 - p1) / 1024
   }' "$WORK/rss"
-mport=$(cat "$WORK/mport")
-page=$(exec 3<>"/dev/tcp/127.0.0.1/$mport"; printf 'GET /metrics HTTP/1.0\r\n\r\n' >&3; cat <&3)
-echo "$page" | tr -d '\r' | grep -E '^seaway_(runs_cached_total|runs_computed_total|jobs_rejected_total) ' \
+metrics_page "$(cat "$WORK/mport")" | grep -E '^seaway_(runs_cached_total|runs_computed_total|jobs_rejected_total) ' \
   | sed 's/^/server counter: /'
 [ "$load_rc" -eq 0 ] && echo "load test: PASS" || { echo "load test: FAILED (errors or mismatches above)"; exit 1; }

@@ -8,6 +8,7 @@
 #include <cstring>
 #include <cstdio>
 #include <filesystem>
+#include <functional>
 #include <future>
 #include <fstream>
 #include <iostream>
@@ -113,6 +114,10 @@ absl::StatusOr<CaseResult> RunOnce(const CommandContext& context, const v1::RunR
   return r;
 }
 
+const absl::Status& StatusOf(const absl::Status& s) { return s; }
+template <typename V>
+const absl::Status& StatusOf(const absl::StatusOr<V>& s) { return s.status(); }
+
 // UNAVAILABLE, and RESOURCE_EXHAUSTED when it is the server being busy (its job queue's
 // "retry after", or gRPC's own thread quota), not a request over a limit.
 bool Retryable(const absl::Status& s) {
@@ -120,6 +125,18 @@ bool Retryable(const absl::Status& s) {
   if (s.code() != absl::StatusCode::kResourceExhausted) return false;
   const std::string m(s.message());
   return m.find("retry after") != std::string::npos || m.find("quota") != std::string::npos;
+}
+
+// call() until it succeeds, fails for good (not Retryable) or kMaxAttempts are spent, sleeping
+// the server's "retry after" (else 2 s) between attempts. T: absl::Status or absl::StatusOr<...>.
+template <typename T>
+T RetryWhileBusy(const std::function<T()>& call) {
+  for (int attempt = 1;; ++attempt) {
+    T result = call();
+    const absl::Status& s = StatusOf(result);
+    if (s.ok() || !Retryable(s) || attempt == kMaxAttempts) return result;
+    std::this_thread::sleep_for(std::chrono::seconds(RetryAfterSeconds(std::string(s.message()), 2)));
+  }
 }
 
 // Writes `text` to `path` atomically (temporary file, then rename).
@@ -259,12 +276,7 @@ absl::Status RunSweepCommand(const CommandContext& context, const ParsedArgs& ar
           outcome = it->second;
         }
         if (first) {
-          absl::Status s;
-          for (int attempt = 1; attempt <= kMaxAttempts; ++attempt) {
-            s = register_on(route).status();
-            if (s.ok() || !Retryable(s) || attempt == kMaxAttempts) break;
-            std::this_thread::sleep_for(std::chrono::seconds(RetryAfterSeconds(std::string(s.message()), 2)));
-          }
+          const absl::Status s = RetryWhileBusy<absl::Status>([&] { return register_on(route).status(); });
           if (!s.ok()) {
             std::lock_guard<std::mutex> lock(mutex);
             registered.erase(route);
@@ -280,12 +292,7 @@ absl::Status RunSweepCommand(const CommandContext& context, const ParsedArgs& ar
       } else if (!request.ok()) {
         result = request.status();
       } else {
-        for (int attempt = 1; attempt <= kMaxAttempts; ++attempt) {
-          result = RunOnce(context, *request, route);
-          if (result.ok() || !Retryable(result.status()) || attempt == kMaxAttempts) break;
-          std::this_thread::sleep_for(
-              std::chrono::seconds(RetryAfterSeconds(std::string(result.status().message()), 2)));
-        }
+        result = RetryWhileBusy<absl::StatusOr<CaseResult>>([&] { return RunOnce(context, *request, route); });
       }
       std::lock_guard<std::mutex> lock(mutex);
       const std::size_t k = ++done;

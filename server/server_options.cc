@@ -17,6 +17,23 @@ absl::StatusOr<std::int64_t> ParseInt(const std::string& flag, const std::string
   return v;
 }
 
+// "HOST:PORT" with a port in [0, 65535]; errors name the flag.
+absl::Status CheckListenAddress(const std::string& flag, const std::string& value) {
+  const std::size_t colon = value.rfind(':');
+  if (colon == std::string::npos || colon == 0) {
+    return absl::InvalidArgumentError(absl::StrFormat("%s = '%s': expected HOST:PORT", flag, value));
+  }
+  return ParseInt(flag + " port", value.substr(colon + 1), 0, 65535).status();
+}
+
+// An integer flag in [min, max] into *out.
+absl::Status SetInt(const std::string& flag, const std::string& value, int min, int max, int* out) {
+  absl::StatusOr<std::int64_t> n = ParseInt(flag, value, min, max);
+  if (!n.ok()) return n.status();
+  *out = static_cast<int>(*n);
+  return absl::OkStatus();
+}
+
 }  // namespace
 
 std::string ServerUsage() {
@@ -76,14 +93,9 @@ absl::StatusOr<ServerOptions> ParseServerOptions(const std::vector<std::string>&
       return absl::InvalidArgumentError(absl::StrFormat("unknown argument '%s'", flag));
     }
     const std::string& value = args[++i];
+    absl::Status s = absl::OkStatus();
     if (flag == "--listen") {
-      const std::size_t colon = value.rfind(':');
-      if (colon == std::string::npos || colon == 0) {
-        return absl::InvalidArgumentError(
-            absl::StrFormat("--listen = '%s': expected HOST:PORT", value));
-      }
-      auto port = ParseInt("--listen port", value.substr(colon + 1), 0, 65535);
-      if (!port.ok()) return port.status();
+      s = CheckListenAddress(flag, value);
       options.listen = value;
     } else if (flag == "--data-dir") {
       if (value.empty()) return absl::InvalidArgumentError("--data-dir: empty path");
@@ -95,21 +107,13 @@ absl::StatusOr<ServerOptions> ParseServerOptions(const std::vector<std::string>&
       if (!mib.ok()) return mib.status();
       options.limits.max_mesh_bytes = *mib << 20;
     } else if (flag == "--max-panels") {
-      auto panels = ParseInt(flag, value, 8, 2000000);
-      if (!panels.ok()) return panels.status();
-      options.limits.max_panels = static_cast<int>(*panels);
+      s = SetInt(flag, value, 8, 2000000, &options.limits.max_panels);
     } else if (flag == "--table-memory-gib") {
       auto gib = ParseInt(flag, value, 1, 4096);
       if (!gib.ok()) return gib.status();
       options.table_memory_bytes = static_cast<std::size_t>(*gib) << 30;
     } else if (flag == "--metrics-listen") {
-      const std::size_t colon = value.rfind(':');
-      if (colon == std::string::npos || colon == 0) {
-        return absl::InvalidArgumentError(
-            absl::StrFormat("--metrics-listen = '%s': expected HOST:PORT", value));
-      }
-      auto port = ParseInt("--metrics-listen port", value.substr(colon + 1), 0, 65535);
-      if (!port.ok()) return port.status();
+      s = CheckListenAddress(flag, value);
       options.metrics_listen = value;
     } else if (flag == "--metrics-port-file") {
       options.metrics_port_file = value;
@@ -122,29 +126,20 @@ absl::StatusOr<ServerOptions> ParseServerOptions(const std::vector<std::string>&
                                                     : options.tls_client_ca;
       field = value;
     } else if (flag == "--max-run-steps") {
-      auto n = ParseInt(flag, value, 2, 1000000);
-      if (!n.ok()) return n.status();
-      options.run_limits.max_steps = static_cast<int>(*n);
+      s = SetInt(flag, value, 2, 1000000, &options.run_limits.max_steps);
     } else if (flag == "--max-wave-components") {
-      auto n = ParseInt(flag, value, 1, 10000);
-      if (!n.ok()) return n.status();
-      options.run_limits.max_components = static_cast<int>(*n);
+      s = SetInt(flag, value, 1, 10000, &options.run_limits.max_components);
     } else if (flag == "--workers") {
-      auto n = ParseInt(flag, value, 1, 1024);
-      if (!n.ok()) return n.status();
-      options.jobs.workers = static_cast<int>(*n);
+      s = SetInt(flag, value, 1, 1024, &options.jobs.workers);
     } else if (flag == "--queue") {
-      auto n = ParseInt(flag, value, 0, 100000);
-      if (!n.ok()) return n.status();
-      options.jobs.queue = static_cast<int>(*n);
+      s = SetInt(flag, value, 0, 100000, &options.jobs.queue);
     } else if (flag == "--retry-after-s") {
-      auto n = ParseInt(flag, value, 1, 3600);
-      if (!n.ok()) return n.status();
-      options.jobs.retry_after_s = static_cast<int>(*n);
+      s = SetInt(flag, value, 1, 3600, &options.jobs.retry_after_s);
     } else {
       return absl::InvalidArgumentError(
           absl::StrFormat("unknown flag '%s' (see seaway-server --help)", flag));
     }
+    if (!s.ok()) return s;
   }
   if (options.tls_cert.empty() != options.tls_key.empty()) {
     return absl::InvalidArgumentError("--tls-cert and --tls-key go together: give both or neither");

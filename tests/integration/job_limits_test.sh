@@ -17,11 +17,7 @@ start_server "$WORK/data" --workers 1 --queue 1 --retry-after-s 7 \
   --metrics-listen 127.0.0.1:0 --metrics-port-file "$WORK/mport"
 for _ in $(seq 1 50); do [ -s "$WORK/mport" ] && break; sleep 0.1; done
 # gauge NAME: the job queue's value from the metrics page.
-gauge() {
-  local page
-  page=$(exec 3<>"/dev/tcp/127.0.0.1/$(cat "$WORK/mport")"; printf 'GET /metrics HTTP/1.0\r\n\r\n' >&3; cat <&3)
-  echo "$page" | tr -d '\r' | grep "^$1 " | awk '{print $2}'
-}
+gauge() { metric_value "$(metrics_page "$(cat "$WORK/mport")")" "$1"; }
 # wait_gauge NAME VALUE: until the metric shows VALUE (at most 20 s).
 wait_gauge() {
   for _ in $(seq 1 200); do [ "$(gauge "$1")" = "$2" ] && return 0; sleep 0.1; done

@@ -12,15 +12,6 @@ trap 'kill -KILL ${SERVER_PID:-0} 2>/dev/null; rm -rf "$WORK"' EXIT
 source "$(dirname "$0")/server_lifecycle.sh"
 
 sw() { "$CLIENT_BIN" --timeout 60 "$@"; }
-# http_get PORT PATH: the raw reply (status line, headers, body).
-http_get() {
-  exec 3<>"/dev/tcp/127.0.0.1/$1" || fail "cannot connect to the metrics port $1"
-  printf 'GET %s HTTP/1.0\r\nHost: localhost\r\n\r\n' "$2" >&3
-  cat <&3
-  exec 3<&-
-}
-# value PAGE NAME_WITH_LABELS: the sample's value (empty if absent).
-value() { echo "$1" | grep -v '^#' | grep -F "$2 " | head -n 1 | awk '{print $NF}'; }
 
 start_server "$WORK/data" --metrics-listen 127.0.0.1:0 --metrics-port-file "$WORK/metrics_port"
 for _ in $(seq 1 50); do [ -s "$WORK/metrics_port" ] && break; sleep 0.1; done
@@ -42,26 +33,26 @@ echo "$reply" | head -n 1 | grep -q "^HTTP/1.0 200 OK" || fail "metrics reply: $
 echo "$reply" | grep -q "^Content-Type: text/plain; version=0.0.4" || fail "content type: $reply"
 page=$(echo "$reply" | tr -d '\r')
 svc=/seaway.v1.HullService
-[ "$(value "$page" "seaway_requests_total{method=\"$svc/RegisterHull\",code=\"OK\"}")" = 1 ] \
+[ "$(metric_value "$page" "seaway_requests_total{method=\"$svc/RegisterHull\",code=\"OK\"}")" = 1 ] \
   || fail "RegisterHull OK count: $(echo "$page" | grep requests_total)"
-[ "$(value "$page" "seaway_requests_total{method=\"$svc/ListHulls\",code=\"OK\"}")" = 2 ] \
+[ "$(metric_value "$page" "seaway_requests_total{method=\"$svc/ListHulls\",code=\"OK\"}")" = 2 ] \
   || fail "ListHulls OK count: $(echo "$page" | grep requests_total)"
 echo "$page" | grep -q "seaway_requests_total{method=\"$svc/[A-Za-z]*\",code=\"NOT_FOUND\"} 1" \
   || fail "no NOT_FOUND count: $(echo "$page" | grep requests_total)"
-[ "$(value "$page" "seaway_request_duration_seconds_count{method=\"$svc/ListHulls\"}")" = 2 ] \
+[ "$(metric_value "$page" "seaway_request_duration_seconds_count{method=\"$svc/ListHulls\"}")" = 2 ] \
   || fail "ListHulls histogram count"
-[ "$(value "$page" "seaway_request_duration_seconds_bucket{method=\"$svc/ListHulls\",le=\"+Inf\"}")" = 2 ] \
+[ "$(metric_value "$page" "seaway_request_duration_seconds_bucket{method=\"$svc/ListHulls\",le=\"+Inf\"}")" = 2 ] \
   || fail "ListHulls +Inf bucket"
-[ "$(value "$page" seaway_tables_built_total)" = 1 ] || fail "tables built: $(echo "$page" | grep tables)"
-[ "$(value "$page" seaway_tables_served_from_memory_total)" = 1 ] || fail "tables from memory"
-[ "$(value "$page" seaway_tables_in_memory)" = 1 ] || fail "tables in memory"
-bytes=$(value "$page" seaway_table_memory_bytes)
+[ "$(metric_value "$page" seaway_tables_built_total)" = 1 ] || fail "tables built: $(echo "$page" | grep tables)"
+[ "$(metric_value "$page" seaway_tables_served_from_memory_total)" = 1 ] || fail "tables from memory"
+[ "$(metric_value "$page" seaway_tables_in_memory)" = 1 ] || fail "tables in memory"
+bytes=$(metric_value "$page" seaway_table_memory_bytes)
 [ -n "$bytes" ] && [ "$bytes" -gt 0 ] || fail "table memory bytes '$bytes'"
-[ "$(value "$page" seaway_jobs_admitted_total)" = 2 ] || fail "jobs admitted: $(echo "$page" | grep jobs)"
-[ "$(value "$page" seaway_jobs_running)" = 0 ] || fail "jobs running"
-[ "$(value "$page" seaway_jobs_rejected_total)" = 0 ] || fail "jobs rejected"
-[ "$(value "$page" seaway_runs_cached_total)" = 0 ] || fail "runs cached"
-rss=$(value "$page" process_resident_memory_bytes)
+[ "$(metric_value "$page" seaway_jobs_admitted_total)" = 2 ] || fail "jobs admitted: $(echo "$page" | grep jobs)"
+[ "$(metric_value "$page" seaway_jobs_running)" = 0 ] || fail "jobs running"
+[ "$(metric_value "$page" seaway_jobs_rejected_total)" = 0 ] || fail "jobs rejected"
+[ "$(metric_value "$page" seaway_runs_cached_total)" = 0 ] || fail "runs cached"
+rss=$(metric_value "$page" process_resident_memory_bytes)
 awk -v r="$rss" 'BEGIN { exit !(r > 1e6) }' || fail "resident memory '$rss'"
 
 http_get "$MPORT" /nothing | head -n 1 | grep -q "404" || fail "unknown path not 404"

@@ -25,6 +25,7 @@ cleanup() {
   rm -rf "$WORK"
 }
 trap cleanup EXIT
+source "$(dirname "$0")/server_lifecycle.sh"  # its helpers; fail is this test's own (below)
 fail() {
   echo "FAIL: $*" >&2
   for f in "$WORK"/replica*.log "$WORK/nginx/error.log"; do
@@ -99,9 +100,7 @@ HULL=$(grep '^# seaway sweep: hull' "$WORK/summary.csv" | sed 's/.*hull \([0-9a-
 # Tables: each speed's built on exactly one replica, the replicas' counts adding up.
 total=0
 for i in 0 1 2; do
-  mport=$(cat "$WORK/mport$i")
-  page=$(exec 3<>"/dev/tcp/127.0.0.1/$mport"; printf 'GET /metrics HTTP/1.0\r\n\r\n' >&3; cat <&3)
-  built=$(echo "$page" | tr -d '\r' | grep '^seaway_tables_built_total ' | awk '{print $2}')
+  built=$(metric_value "$(metrics_page "$(cat "$WORK/mport$i")")" seaway_tables_built_total)
   total=$((total + built))
 done
 [ "$total" -eq ${#SPEEDS[@]} ] || fail "$total table builds over the replicas, expected one per speed (${#SPEEDS[@]})"

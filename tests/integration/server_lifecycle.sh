@@ -1,6 +1,7 @@
 # Helpers for integration tests: start/stop a real seaway-server on a free loopback port with
 # its own temporary data directory. Source this file; it defines start_server, stop_server,
-# fail, json_string, expect_error, and expects SERVER_BIN, CLIENT_BIN and WORK to be set.
+# fail, json_string, expect_error, http_get, metrics_page, metric_value, and expects
+# SERVER_BIN, CLIENT_BIN and WORK to be set.
 
 fail() {
   echo "FAIL: $*" >&2
@@ -63,3 +64,18 @@ expect_error() {
   echo "$err" | grep -q "$code" || fail "$*: expected $code, got: $err"
   echo "$err" | grep -q -- "$text" || fail "$*: message does not mention '$text': $err"
 }
+
+# http_get PORT PATH: the raw HTTP/1.0 reply (status line, headers, body) of a server on
+# loopback, e.g. the metrics page (bash's /dev/tcp: no curl needed).
+http_get() {
+  exec 3<>"/dev/tcp/127.0.0.1/$1" || fail "cannot connect to port $1"
+  printf 'GET %s HTTP/1.0\r\nHost: localhost\r\n\r\n' "$2" >&3
+  cat <&3
+  exec 3<&-
+}
+
+# metrics_page PORT: the Prometheus page of a --metrics-listen port, without carriage returns.
+metrics_page() { http_get "$1" /metrics | tr -d '\r'; }
+
+# metric_value PAGE NAME_WITH_LABELS: the sample's value in PAGE (empty if absent).
+metric_value() { echo "$1" | grep -v '^#' | grep -F "$2 " | head -n 1 | awk '{print $NF}'; }
