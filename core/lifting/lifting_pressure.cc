@@ -1,5 +1,6 @@
 #include "core/lifting/lifting_pressure.h"
 
+#include <cmath>
 #include <cstdlib>
 
 namespace seaway::lifting {
@@ -20,6 +21,7 @@ Eigen::VectorXd SteadyDynamicPressure(const LiftingSurface& surface, const Surfa
   if (quadratic_term) p += QuadraticBernoulliPressure(body, gradient, mu, sigma, density_kg_m3);
   if (last_row_pressure_pa.size() == surface.strips.size()) {
     for (std::size_t k = 0; k < surface.strips.size(); ++k) {
+      if (std::isnan(last_row_pressure_pa[k])) continue;
       for (const WeightedPanel& w : surface.strips[k].last_row) p[w.panel] = last_row_pressure_pa[k];
     }
   }

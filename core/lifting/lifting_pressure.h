@@ -8,7 +8,8 @@
 // gradient through hull neighbours alone does not see the steep change into the wake there, so
 // their pressure is taken from the condition instead when `last_row_pressure_pa` is given (one
 // value per strip, Pa; for a dry transom rho g z of the last row, making the total pressure
-// atmospheric).
+// atmospheric; NaN for a strip whose last row keeps its computed pressure, e.g. a foil's
+// trailing edge, where only the pressure jump is zero).
 
 #include <Eigen/Core>
 #include <vector>

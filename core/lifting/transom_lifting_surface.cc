@@ -93,6 +93,7 @@ absl::StatusOr<TransomLiftingSurface> MakeTransomLiftingSurface(const mesh::Pane
     out.surface.strips.push_back(strip);
     out.last_row_z_m.push_back(geometry[static_cast<std::size_t>(panel)].centroid.z());
   }
+  out.transom_strips = static_cast<int>(out.surface.strips.size());
   out.last_row_weight.reserve(out.surface.strips.size());
   for (const TrailingEdgeStrip& strip : out.surface.strips) out.last_row_weight.push_back(strip.last_row[0].weight);
   out.surface.stencil.assign(static_cast<std::size_t>(body.panel_count()), SurfaceStencil{});
@@ -102,7 +103,7 @@ absl::StatusOr<TransomLiftingSurface> MakeTransomLiftingSurface(const mesh::Pane
 
 Eigen::VectorXd TransomLiftingSurface::HydrostaticClosingTerm(double speed_m_s,
                                                              double gravity_m_s2) const {
-  Eigen::VectorXd extra(static_cast<int>(last_row_z_m.size()));
+  Eigen::VectorXd extra = Eigen::VectorXd::Zero(static_cast<int>(surface.strips.size()));
   for (std::size_t k = 0; k < last_row_z_m.size(); ++k) {
     extra[static_cast<int>(k)] = -last_row_weight[k] * gravity_m_s2 * last_row_z_m[k] / speed_m_s;
   }

@@ -30,14 +30,27 @@
 
 namespace seaway::lifting {
 
+// Where an appended foil (foil_on_body.h) sits in the surface: its panels and strips.
+struct FoilRange {
+  int first_panel = 0, panels = 0;
+  int first_strip = 0, strips = 0;
+};
+
 struct TransomLiftingSurface {
   LiftingSurface surface;             // the hull without its transom face, and the strips
-  std::vector<int> wetted_panel;      // per surface panel: its index in the wetted mesh
-  std::vector<double> last_row_z_m;   // per strip: z of the last-row panel's centroid
-  std::vector<double> last_row_weight;  // per strip: the station weight (+1 or -1)
+  // Per surface panel: its index in the wetted mesh; -1 for the panels of appended foils.
+  std::vector<int> wetted_panel;
+  // The strips 0 .. transom_strips - 1 are the transom's (atmospheric pressure at the last
+  // row); the ones after are the trailing edges of appended foils (zero pressure JUMP there).
+  int transom_strips = 0;
+  std::vector<double> last_row_z_m;   // per transom strip: z of the last-row panel's centroid
+  std::vector<double> last_row_weight;  // per transom strip: the station weight (+1 or -1)
+  std::vector<FoilRange> foils;       // appended foils, in order
+  bool IsTransomStrip(int strip) const { return strip < transom_strips; }
 
   // The closing rows' hydrostatic term for atmospheric pressure at the last row: with the
   // station weight w, p / (rho U) = w row - g z / U, so extra_k = -w g z_k / U (m/s; U > 0).
+  // One value per strip; zero on foil strips (the hydrostatic pressure has no jump).
   Eigen::VectorXd HydrostaticClosingTerm(double speed_m_s, double gravity_m_s2) const;
 };
 

@@ -4,10 +4,13 @@
 #include <chrono>
 #include <cmath>
 #include <optional>
+#include <set>
+#include <string>
 
 #include <Eigen/LU>
 
 #include "absl/strings/str_format.h"
+#include "core/analysis/channel_name.h"
 #include "core/bem/hydrodynamic_coefficients.h"
 #include "core/bem/influence_tables.h"
 #include "core/bem/radiation_impulse.h"
@@ -29,7 +32,8 @@ constexpr double kMaxSteadyForceOverWeight = 3.0;  // |dynamic heave force| / we
 // Whether the steady flow at u on `wetted` is the source-doublet one (transom_steady_flow.h).
 bool UsesSourceDoublet(const mesh::PanelMesh& wetted, double u, const CalmWaterOptions& o) {
   if (u == 0.0) return false;
-  return o.source_doublet_for_every_hull || (o.transom_model && mesh::DescribeTransom(wetted).has_transom());
+  return o.source_doublet_for_every_hull || !o.foils.empty() ||
+         (o.transom_model && mesh::DescribeTransom(wetted).has_transom());
 }
 
 struct Statics {
@@ -143,9 +147,10 @@ absl::Status Iterate(const mesh::PanelMesh& surface, const mesh::MassProperties&
       }
       hydrodynamic = std::move(*h);
     }
-    absl::StatusOr<Eigen::Vector2d> dyn = CalmWaterSteadyForce(hydrodynamic ? *hydrodynamic : *wetted, *att, u, o);
-    if (!dyn.ok()) return dyn.status();
     CalmWaterIteration rec;
+    absl::StatusOr<Eigen::Vector2d> dyn =
+        CalmWaterSteadyForce(hydrodynamic ? *hydrodynamic : *wetted, *att, u, o, &rec.foil_force);
+    if (!dyn.ok()) return dyn.status();
     rec.attitude = *att;
     rec.steady_force = *dyn;
     if (!o.appendages.empty()) {
@@ -221,7 +226,8 @@ absl::Status Iterate(const mesh::PanelMesh& surface, const mesh::MassProperties&
 
 absl::StatusOr<Eigen::Vector2d> CalmWaterSteadyForce(const mesh::PanelMesh& wetted,
                                                      const mesh::Attitude& att, double u,
-                                                     const CalmWaterOptions& o) {
+                                                     const CalmWaterOptions& o,
+                                                     std::vector<Eigen::Vector2d>* foil_force) {
   if (absl::Status st = o.Validate(); !st.ok()) return st;
   if (!(u >= 0.0 && u <= 100.0)) {
     return absl::InvalidArgumentError(absl::StrFormat("steady force: speed %g m/s is outside [0, 100]", u));
@@ -236,9 +242,28 @@ absl::StatusOr<Eigen::Vector2d> CalmWaterSteadyForce(const mesh::PanelMesh& wett
   so.cancel = o.cancel;
   so.waterline_term = o.transom_waterline_term;
   so.quadratic_pressure = o.quadratic_pressure;
+  so.transom_flow = o.transom_model || o.source_doublet_for_every_hull;
   if (UsesSourceDoublet(wetted, u, o)) {
-    absl::StatusOr<TransomSteadyFlow> flow = SolveTransomSteadyFlow(wetted, att.heave_m, u, so);
+    // The foils at this attitude; each yields one wing on a half hull (the mirror fin implied).
+    std::vector<lifting::RectangularFoil> wings;
+    std::vector<int> owner;
+    for (std::size_t i = 0; i < o.foils.size(); ++i) {
+      absl::StatusOr<std::vector<lifting::RectangularFoil>> placed =
+          appendages::PlaceHydrofoil(o.foils[i], att, wetted.symmetry().about_y0);
+      if (!placed.ok()) return placed.status();
+      for (lifting::RectangularFoil& w : *placed) {
+        wings.push_back(std::move(w));
+        owner.push_back(static_cast<int>(i));
+      }
+    }
+    absl::StatusOr<TransomSteadyFlow> flow = SolveTransomSteadyFlow(wetted, att.heave_m, u, so, wings);
     if (!flow.ok()) return flow.status();
+    if (foil_force != nullptr) {
+      foil_force->assign(o.foils.size(), Eigen::Vector2d::Zero());
+      for (std::size_t k = 0; k < wings.size(); ++k) {
+        (*foil_force)[static_cast<std::size_t>(owner[k])] += flow->foil_force[k];
+      }
+    }
     return Eigen::Vector2d(flow->heave_force_n, flow->pitch_moment_nm);
   }
   absl::StatusOr<bem::InfluenceTables> t = bem::InfluenceTables::Build(wetted, SteadyTableOptions(u, so));
@@ -290,7 +315,28 @@ absl::Status CalmWaterOptions::Validate() const {
     return absl::InvalidArgumentError(absl::StrFormat(
         "transom_waterline_snap = %g is outside [1e-6, 0.4]", transom_waterline_snap));
   }
-  return appendages.Validate();
+  if (absl::Status s = appendages.Validate(); !s.ok()) return s;
+  if (static_cast<int>(foils.size() + appendages.items.size()) > appendages::kMaxAppendages) {
+    return absl::InvalidArgumentError(absl::StrFormat(
+        "appendages: %d trim flaps, interceptors and hydrofoils given, at most %d allowed",
+        foils.size() + appendages.items.size(), appendages::kMaxAppendages));
+  }
+  std::set<std::string> names;
+  for (const appendages::Appendage& a : appendages.items) names.insert(a.name);
+  for (std::size_t i = 0; i < foils.size(); ++i) {
+    const appendages::Hydrofoil& f = foils[i];
+    if (!analysis::IsValidChannelName(f.name)) {
+      return absl::InvalidArgumentError(absl::StrFormat(
+          "hydrofoil %d: name \"%s\" must be 1-32 characters of [A-Za-z0-9_]", i + 1, f.name));
+    }
+    if (!names.insert(f.name).second) {
+      return absl::InvalidArgumentError(
+          absl::StrFormat("hydrofoil %d: name \"%s\" is used twice", i + 1, f.name));
+    }
+    const std::string owner = absl::StrFormat("hydrofoil %s", f.name);
+    if (absl::Status s = appendages::ValidateHydrofoil(owner.c_str(), f.geometry); !s.ok()) return s;
+  }
+  return absl::OkStatus();
 }
 
 absl::StatusOr<CalmWaterResult> SolveCalmWaterAttitude(const mesh::PanelMesh& surface,
@@ -341,6 +387,7 @@ absl::StatusOr<CalmWaterResult> SolveCalmWaterAttitude(const mesh::PanelMesh& su
   out.trim_deg = (out.running.trim_rad - out.rest.trim_rad) * 180.0 / kPi;
   out.rise_of_cog_m = mesh::BodyToEarth(out.running, mass.centre_of_gravity_m).z() -
                       mesh::BodyToEarth(out.rest, mass.centre_of_gravity_m).z();
+  if (!options.foils.empty() && !out.iterations.empty()) out.foil_loads = out.iterations.back().foil_force;
   if (!options.appendages.empty()) {
     out.appendage_loads = appendages::AppendageLoads(
         options.appendages,

@@ -54,10 +54,10 @@ absl::StatusOr<std::shared_ptr<const SeakeepingModel>> SeakeepingModel::Create(
   absl::StatusOr<bem::RadiationImpulseResponse> r = bem::ComputeRadiationImpulseResponse(tables, ro);
   if (!r.ok()) return r.status();
   std::shared_ptr<const TransomHydrodynamics> transom;
-  if (options.transom_model) {
+  if (options.transom_model || !options.foils.empty()) {
     absl::StatusOr<std::optional<TransomModel>> t = TransomModelIfAny(
         tables, hull_surface, *r, options.transom_waterline_snap, options.radiation_record_steps,
-        options.cancel);
+        options.cancel, options.foils, options.transom_model);
     if (!t.ok()) return t.status();
     if (t->has_value()) {
       r = std::move((*t)->radiation);

@@ -22,6 +22,7 @@
 #include "core/mesh/hydrostatics.h"
 #include "core/mesh/panel_mesh.h"
 #include "core/motion/cross_flow_drag.h"
+#include "core/lifting/rectangular_foil.h"
 #include "core/motion/transom_hydrodynamics.h"
 
 namespace seaway::motion {
@@ -43,6 +44,11 @@ struct SeakeepingModelOptions {
   // the 378-panel PHF at K 100).
   bool transom_model = false;
   double transom_waterline_snap = 0.3;
+  // Panelled hydrofoils placed in the tables' frame (appendages/hydrofoil.h PlaceHydrofoil at
+  // the tables' attitude; one wing per entry): the radiation and the diffraction of surge,
+  // heave and pitch then come from the source-doublet problem of the hull with the foils (and
+  // its transom wake when transom_model is on), as with transom_model.
+  std::vector<lifting::RectangularFoil> foils;
   // When set (bem/cancel_flag.h), Create stops within the transom flow's table builds and
   // returns Cancelled (the source route's march, 1-2 s, is not interrupted).
   const bem::CancelFlag* cancel = nullptr;

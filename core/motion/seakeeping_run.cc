@@ -298,8 +298,9 @@ absl::StatusOr<RunResult> RunSeakeeping(const SeakeepingModel& model,
   if (model.transom_flow()) {
     if (settings.route == DisturbanceRoute::kDirect) {
       return absl::InvalidArgumentError(
-          "route: the direct disturbance route does not carry the transom flow of this model "
-          "(transom model on); use the response route or switch the hull's transom model off");
+          "route: the direct disturbance route does not carry the source-doublet flow of this "
+          "model (transom model on, or hydrofoils); use the response route or switch the hull's "
+          "transom model off");
     }
     d.line_damping = model.radiation().line_damping_inf;
     for (int k = 0; k < 6; ++k) {

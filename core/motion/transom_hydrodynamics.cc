@@ -8,6 +8,7 @@
 
 #include "absl/strings/str_format.h"
 #include "core/bem/wave_excitation.h"
+#include "core/lifting/foil_on_body.h"
 
 namespace seaway::motion {
 namespace {
@@ -31,7 +32,8 @@ IncidentAt Incident(const Eigen::Vector3d& c, const Eigen::Vector3d& n, double o
 }  // namespace
 
 absl::StatusOr<std::shared_ptr<const TransomHydrodynamics>> TransomHydrodynamics::Create(
-    const mesh::PanelMesh& wetted, const bem::InfluenceTableOptions& options, bool transom_flow) {
+    const mesh::PanelMesh& wetted, const bem::InfluenceTableOptions& options, bool transom_flow,
+    const std::vector<lifting::RectangularFoil>& foils) {
   const auto start = std::chrono::steady_clock::now();
   if (!(options.speed_m_s > 0.0)) {
     return absl::InvalidArgumentError(absl::StrFormat(
@@ -49,6 +51,9 @@ absl::StatusOr<std::shared_ptr<const TransomHydrodynamics>> TransomHydrodynamics
     h->body_ = *std::move(tl);
   } else {
     h->body_ = lifting::WholeBodyWithoutStrips(wetted);
+  }
+  for (const lifting::RectangularFoil& foil : foils) {
+    if (absl::Status s = lifting::AppendFoil(foil, &h->body_); !s.ok()) return s;
   }
   const lifting::LiftingSurface& surface = h->body_.surface;
   const mesh::PanelMesh& body = surface.body;
@@ -87,9 +92,17 @@ absl::StatusOr<std::shared_ptr<const TransomHydrodynamics>> TransomHydrodynamics
   // segment's last-row panels.
   h->line_ = Eigen::MatrixXd::Zero(n, 6);
   h->last_row_ = Eigen::VectorXi::Zero(n);
-  for (const lifting::TrailingEdgeStrip& s : surface.strips) {
+  for (int k = 0; k < static_cast<int>(surface.strips.size()); ++k) {
+    const lifting::TrailingEdgeStrip& s = surface.strips[static_cast<std::size_t>(k)];
     const double dy = hull_factor * (s.edge[1].y() - s.edge[0].y());
     const double x = 0.5 * (s.edge[0].x() + s.edge[1].x()) - options.reference_point_m.x();
+    if (!h->body_.IsTransomStrip(k)) {  // a foil's trailing edge (header)
+      for (const lifting::WeightedPanel& w : s.last_row) {
+        h->line_(w.panel, 2) -= w.weight * dy;
+        h->line_(w.panel, 4) += w.weight * x * dy;
+      }
+      continue;
+    }
     const double share = 1.0 / static_cast<double>(s.last_row.size());
     for (const lifting::WeightedPanel& w : s.last_row) {
       h->weights_.row(w.panel).setZero();
@@ -98,7 +111,7 @@ absl::StatusOr<std::shared_ptr<const TransomHydrodynamics>> TransomHydrodynamics
       h->line_(w.panel, 4) -= share * x * dy;
     }
   }
-  if (!surface.strips.empty()) {
+  if (h->body_.transom_strips > 0) {
     for (int i = 0; i < wetted.panel_count(); ++i) {
       if (wetted.panels()[static_cast<std::size_t>(i)].tag == mesh::PanelTag::kTransom) {
         h->face_.push_back(wetted.geometry()[static_cast<std::size_t>(i)]);
@@ -140,7 +153,7 @@ absl::StatusOr<bem::Vector6cd> TransomHydrodynamics::Diffraction(double omega, d
   // Transom condition: extra_k = weight p_W / (rho U) at the strip's last-row panel.
   const std::vector<lifting::TrailingEdgeStrip>& strips = body_.surface.strips;
   Eigen::VectorXcd extra = Eigen::VectorXcd::Zero(static_cast<Eigen::Index>(strips.size()));
-  for (std::size_t s = 0; s < strips.size(); ++s) {
+  for (std::size_t s = 0; s < static_cast<std::size_t>(body_.transom_strips); ++s) {
     const double share = 1.0 / static_cast<double>(strips[s].last_row.size());
     for (const lifting::WeightedPanel& w : strips[s].last_row) {
       extra(static_cast<Eigen::Index>(s)) += share * w.weight * p_over_rho(w.panel) / u;

@@ -23,6 +23,7 @@
 #include "core/bem/hydrodynamic_coefficients.h"
 #include "core/bem/influence_tables.h"
 #include "core/bem/memory_table.h"
+#include "core/lifting/rectangular_foil.h"
 #include "core/lifting/transom_lifting_surface.h"
 #include "core/lifting/unsteady_lifting.h"
 #include "core/mesh/panel_mesh.h"
@@ -37,9 +38,16 @@ class TransomHydrodynamics {
   // a wake (the non-lifting Morino problem; for tests). Errors: InvalidArgument for U <= 0 or
   // about_x0 symmetry; those of MakeTransomLiftingSurface, the table builds and the stepper;
   // Cancelled when options.cancel is set during the build (not kept in options()).
+  // foils: panelled foils placed in the frame of `wetted` (appendages/hydrofoil.h), added to the
+  // body (lifting/foil_on_body.h); their forces are in every force of this problem. With foils
+  // the edge line term of the force (line()) also runs along each foil's trailing edge, where
+  // the potential jumps from the lower to the upper side: L_3 = -int Delta dy,
+  // L_5 = int (x - x_r) Delta dy, Delta = mu_upper - mu_lower of the last row (the transom's
+  // terms below with its hull-side potential phi = -Delta); the foil's last rows stay in the
+  // surface integrals (zero pressure jump, not zero pressure).
   static absl::StatusOr<std::shared_ptr<const TransomHydrodynamics>> Create(
       const mesh::PanelMesh& wetted, const bem::InfluenceTableOptions& options,
-      bool transom_flow = true);
+      bool transom_flow = true, const std::vector<lifting::RectangularFoil>& foils = {});
 
   TransomHydrodynamics(const TransomHydrodynamics&) = delete;
   TransomHydrodynamics& operator=(const TransomHydrodynamics&) = delete;
@@ -58,7 +66,8 @@ class TransomHydrodynamics {
   const Eigen::MatrixXd& normals() const { return normals_; }
   const Eigen::MatrixXd& weights() const { return weights_; }
   const Eigen::MatrixXd& line() const { return line_; }
-  bool has_transom() const { return !body_.surface.strips.empty(); }
+  bool has_transom() const { return body_.transom_strips > 0; }
+  bool has_foils() const { return !body_.foils.empty(); }
   double build_seconds() const { return build_seconds_; }
 
   // The diffraction of the incident wave of wave frequency omega (rad/s, > 0) and heading

@@ -111,10 +111,9 @@ absl::StatusOr<bem::RadiationImpulseResponse> ComputeTransomRadiationImpulse(
 absl::StatusOr<std::optional<TransomModel>> TransomModelIfAny(
     const bem::InfluenceTables& tables, const mesh::PanelMesh& hull_surface,
     const bem::RadiationImpulseResponse& source_route, double waterline_snap, int steps,
-    const bem::CancelFlag* cancel) {
-  if (!(tables.options().speed_m_s > 0.0) || !mesh::DescribeTransom(tables.wetted()).has_transom()) {
-    return std::nullopt;
-  }
+    const bem::CancelFlag* cancel, const std::vector<lifting::RectangularFoil>& foils, bool transom_flow) {
+  const bool transom = transom_flow && mesh::DescribeTransom(tables.wetted()).has_transom();
+  if (!(tables.options().speed_m_s > 0.0) || (!transom && foils.empty())) return std::nullopt;
   mesh::ClipOptions snapped;
   snapped.waterline_snap_fraction = waterline_snap;
   absl::StatusOr<mesh::PanelMesh> hydrodynamic =
@@ -127,10 +126,10 @@ absl::StatusOr<std::optional<TransomModel>> TransomModelIfAny(
   bem::InfluenceTableOptions flow_options = tables.options();
   flow_options.cancel = cancel;
   absl::StatusOr<std::shared_ptr<const TransomHydrodynamics>> flow =
-      TransomHydrodynamics::Create(*hydrodynamic, flow_options);
+      TransomHydrodynamics::Create(*hydrodynamic, flow_options, transom, foils);
   if (!flow.ok()) return flow.status();
   m.flow = *std::move(flow);
-  if (!m.flow->has_transom()) {
+  if (transom && !m.flow->has_transom()) {
     return absl::FailedPreconditionError(absl::StrFormat(
         "transom model: the wetted hull has a transom but its hydrodynamic clip (waterline snap "
         "%g) has no transom edge left; register the hull with --transom-model off",

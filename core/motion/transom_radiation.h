@@ -46,10 +46,12 @@
 
 #include <memory>
 #include <optional>
+#include <vector>
 
 #include "absl/status/statusor.h"
 #include "core/bem/influence_tables.h"
 #include "core/bem/radiation_impulse.h"
+#include "core/lifting/rectangular_foil.h"
 #include "core/mesh/panel_mesh.h"
 #include "core/motion/transom_hydrodynamics.h"
 
@@ -68,14 +70,17 @@ struct TransomModel {
   bem::RadiationImpulseResponse radiation;
 };
 
-// With U > 0 and a transom on the tables' wetted hull: the model above on the clip of
+// With U > 0 and a transom on the tables' wetted hull, or foils: the model above on the clip of
 // `hull_surface` (the whole hull in the tables' frame) at attitude zero with the waterline snap
-// `waterline_snap` (calm_water.h transom_waterline_snap, [0.001, 0.4]); otherwise nullopt
-// (the source route stands). Errors: as above and the clip's; Cancelled when `cancel` is set
-// during the flow's table builds.
+// `waterline_snap` (calm_water.h transom_waterline_snap, [0.001, 0.4]), with `foils` (placed in
+// the same frame, appendages/hydrofoil.h) added to its body; otherwise nullopt (the source
+// route stands). transom_flow = false: a transom sheds no wake (the whole wetted hull, the
+// model then built for the foils only). Errors: as above and the clip's; Cancelled when
+// `cancel` is set during the flow's table builds.
 absl::StatusOr<std::optional<TransomModel>> TransomModelIfAny(
     const bem::InfluenceTables& tables, const mesh::PanelMesh& hull_surface,
     const bem::RadiationImpulseResponse& source_route, double waterline_snap, int steps = 0,
-    const bem::CancelFlag* cancel = nullptr);
+    const bem::CancelFlag* cancel = nullptr, const std::vector<lifting::RectangularFoil>& foils = {},
+    bool transom_flow = true);
 
 }  // namespace seaway::motion

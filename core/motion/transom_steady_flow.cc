@@ -1,5 +1,6 @@
 #include "core/motion/transom_steady_flow.h"
 
+#include <limits>
 #include <vector>
 
 #include "absl/strings/str_format.h"
@@ -8,6 +9,7 @@
 #include "core/lifting/lifting_pressure.h"
 #include "core/lifting/morino_waterline_term.h"
 #include "core/lifting/surface_gradient.h"
+#include "core/lifting/thin_wing_lift.h"
 #include "core/lifting/transom_lifting_surface.h"
 #include "core/lifting/unsteady_lifting.h"
 #include "core/motion/transom_hydrodynamics.h"
@@ -28,13 +30,14 @@ bem::InfluenceTableOptions SteadyTableOptions(double u, const TransomSteadyOptio
 
 absl::StatusOr<TransomSteadyFlow> SolveTransomSteadyFlow(const mesh::PanelMesh& wetted,
                                                          double heave_m, double u,
-                                                         const TransomSteadyOptions& o) {
+                                                         const TransomSteadyOptions& o,
+                                                         const std::vector<lifting::RectangularFoil>& foils) {
   if (!(u > 0.0 && u <= 100.0)) {
     return absl::InvalidArgumentError(
         absl::StrFormat("transom steady flow: speed %g m/s: must be in (0, 100]", u));
   }
   absl::StatusOr<std::shared_ptr<const TransomHydrodynamics>> problem =
-      TransomHydrodynamics::Create(wetted, SteadyTableOptions(u, o), /*transom_flow=*/true);
+      TransomHydrodynamics::Create(wetted, SteadyTableOptions(u, o), o.transom_flow, foils);
   if (!problem.ok()) return problem.status();
   const lifting::TransomLiftingSurface& tl = (*problem)->lifting_body();
   const lifting::LiftingSurface& surface = tl.surface;
@@ -66,8 +69,11 @@ absl::StatusOr<TransomSteadyFlow> SolveTransomSteadyFlow(const mesh::PanelMesh& 
       sigma, tl.HydrostaticClosingTerm(u, o.gravity_m_s2), bem::kDefaultTaperFraction,
       o.waterline_term ? &line_matrix : nullptr, o.waterline_term ? &line_sigma : nullptr);
   if (!x.ok()) return x.status();
-  std::vector<double> last_row_pressure;  // atmospheric total pressure at the last row
-  for (double z : tl.last_row_z_m) last_row_pressure.push_back(o.density_kg_m3 * o.gravity_m_s2 * z);
+  // Atmospheric total pressure at the transom's last rows; the foils' keep theirs (NaN).
+  std::vector<double> last_row_pressure(surface.strips.size(), std::numeric_limits<double>::quiet_NaN());
+  for (std::size_t k = 0; k < tl.last_row_z_m.size(); ++k) {
+    last_row_pressure[k] = o.density_kg_m3 * o.gravity_m_s2 * tl.last_row_z_m[k];
+  }
   const lifting::SurfaceGradient gradient(surface.body);
   TransomSteadyFlow flow;
   flow.pressure_pa = lifting::SteadyDynamicPressure(surface, gradient, x->head(n), sigma, u,
@@ -77,7 +83,25 @@ absl::StatusOr<TransomSteadyFlow> SolveTransomSteadyFlow(const mesh::PanelMesh& 
   flow.body_panels = n;
   flow.strips = static_cast<int>(surface.strips.size());
   flow.waterline_segments = segments;
-  const Eigen::Vector2d f = HeaveForceAndPitchMoment(surface.body, flow.pressure_pa, heave_m);
+  // The hull panels' pressure force, then each foil's Kutta-Joukowski load (header).
+  Eigen::VectorXd hull_pressure = flow.pressure_pa;
+  for (const lifting::FoilRange& r : tl.foils) hull_pressure.segment(r.first_panel, r.panels).setZero();
+  Eigen::Vector2d f = HeaveForceAndPitchMoment(surface.body, hull_pressure, heave_m);
+  const Eigen::VectorXcd mu = x->head(n).cast<std::complex<double>>();
+  const Eigen::VectorXcd wake = flow.wake_strength.cast<std::complex<double>>();
+  for (std::size_t i = 0; i < tl.foils.size(); ++i) {
+    const lifting::FoilRange& r = tl.foils[i];
+    std::vector<lifting::PanelPair> pairs = lifting::FoilSidePairs(foils[i]);
+    for (lifting::PanelPair& p : pairs) {
+      p.upper += r.first_panel;
+      p.lower += r.first_panel;
+    }
+    const lifting::ThinWingLoad load = lifting::HarmonicThinWingLoad(
+        surface, pairs, r.first_strip, r.strips, mu, wake, u, 0.0, o.density_kg_m3, 0.0);
+    const Eigen::Vector2d foil(load.lift_n.real(), load.pitch_moment_nm.real());
+    flow.foil_force.push_back(foil);
+    f += foil;
+  }
   flow.heave_force_n = f(0);
   flow.pitch_moment_nm = f(1);
   return flow;

@@ -12,10 +12,13 @@
 // Frame: as calm_water.h: the wetted mesh at the attitude (earth-aligned axes), forces about
 // the body origin's current position (0, 0, heave).
 
+#include <vector>
+
 #include <Eigen/Core>
 
 #include "absl/status/statusor.h"
 #include "core/bem/influence_tables.h"
+#include "core/lifting/rectangular_foil.h"
 #include "core/mesh/panel_mesh.h"
 
 namespace seaway::motion {
@@ -37,6 +40,9 @@ struct TransomSteadyOptions {
   // term is 13-15 % of the heave force of the classic Wigley at Fn 0.3-0.5 (docs/theory.md
   // 9.2.2). Off: the linear pressure (the body-linear radiation and diffraction keep it).
   bool quadratic_pressure = true;
+  // false: a transom sheds no wake (the whole wetted hull; for a hull with foils and the
+  // transom model off).
+  bool transom_flow = true;
 };
 
 // The table options of a steady solve at speed u (m/s): U, dt, K, g, rho and threads of `o`
@@ -48,6 +54,14 @@ struct TransomSteadyFlow {
   double pitch_moment_nm = 0.0;  // about (0, 0, heave), N m (positive bow down)
   Eigen::VectorXd pressure_pa;   // dynamic pressure per panel of the dry-transom body (Pa)
   Eigen::VectorXd wake_strength; // per strip, m^2/s
+  // Per foil given: its lift (N, up) and pitch moment (N m, bow down, about (0, 0, heave)),
+  // part of heave_force_n and pitch_moment_nm. Not the foil panels' pressure integral: the
+  // steady Kutta-Joukowski load of lifting/thin_wing_lift.h from the foil's doublets and wake
+  // (linear; measured on a 6 x 4 panel NACA 0012 wing the linear pressure integral carries 23 %
+  // less lift than that, since the surface gradient is first order and one-sided at the
+  // trailing edge; tests/verification/hydrofoil_on_hull_test.cc). The hull's panels keep their
+  // pressure, which carries the foil's influence on the hull.
+  std::vector<Eigen::Vector2d> foil_force;
   int body_panels = 0;
   int strips = 0;
   int waterline_segments = 0;  // of the line term (0 without it)
@@ -63,10 +77,13 @@ Eigen::Vector2d HeaveForceAndPitchMoment(const mesh::PanelMesh& wetted,
 // A hull without a transom (no tagged face or no edge) is solved whole with no wake: the
 // source-doublet counterpart of the source route's steady disturbance (strips = 0; used to
 // check one against the other, tests/verification/morino_source_agreement_test.cc).
-// Errors: those of MakeTransomLiftingSurface (a malformed transom), of the table builds and of
-// the solver.
+// foils: panelled foils placed at the attitude (appendages/hydrofoil.h), solved with the hull
+// (lifting/foil_on_body.h): their lift and moment are in the totals and in foil_force.
+// Errors: those of MakeTransomLiftingSurface (a malformed transom), of AppendFoil, of the table
+// builds and of the solver.
 absl::StatusOr<TransomSteadyFlow> SolveTransomSteadyFlow(const mesh::PanelMesh& wetted,
                                                          double heave_m, double speed_m_s,
-                                                         const TransomSteadyOptions& options);
+                                                         const TransomSteadyOptions& options,
+                                                         const std::vector<lifting::RectangularFoil>& foils = {});
 
 }  // namespace seaway::motion

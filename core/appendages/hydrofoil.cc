@@ -1,0 +1,90 @@
+#include "core/appendages/hydrofoil.h"
+
+#include <cmath>
+
+#include "absl/strings/str_format.h"
+
+namespace seaway::appendages {
+namespace {
+
+constexpr double kRadPerDeg = 3.14159265358979323846 / 180.0;
+
+absl::Status Bad(const char* owner, const char* field, double value, const char* range) {
+  return absl::InvalidArgumentError(
+      absl::StrFormat("%s: %s = %g is outside %s", owner, field, value, range));
+}
+
+}  // namespace
+
+absl::Status ValidateHydrofoil(const char* owner, const HydrofoilGeometry& f) {
+  if (!(f.span_m > 0.0 && f.span_m <= 100.0)) return Bad(owner, "span_m", f.span_m, "(0, 100] m");
+  if (!(f.chord_m > 0.0 && f.chord_m <= 20.0)) return Bad(owner, "chord_m", f.chord_m, "(0, 20] m");
+  const double aspect = f.span_m / f.chord_m;
+  if (!(aspect >= 0.5 && aspect <= 30.0)) {
+    return Bad(owner, "span_m / chord_m", aspect, "[0.5, 30] (the aspect ratio of the panelled wing)");
+  }
+  if (!(f.thickness_ratio >= 0.02 && f.thickness_ratio <= 0.3)) {
+    return Bad(owner, "thickness_ratio", f.thickness_ratio, "[0.02, 0.3]");
+  }
+  if (!std::isfinite(f.x_m)) return Bad(owner, "x_m", f.x_m, "the finite numbers");
+  if (!(f.y_m == 0.0 || (f.y_m > 0.5 * f.span_m && f.y_m <= 100.0))) {
+    return absl::InvalidArgumentError(absl::StrFormat(
+        "%s: y_m = %g must be 0 (a centreline foil) or in (span_m / 2, 100] = (%g, 100] m (a fin "
+        "pair that does not reach the centreline)", owner, f.y_m, 0.5 * f.span_m));
+  }
+  if (!(f.z_m <= -0.5 * f.chord_m && f.z_m >= -1000.0)) {
+    return Bad(owner, "z_m", f.z_m, "[-1000, -chord_m / 2] m (submerged by at least half a chord)");
+  }
+  if (!(std::abs(f.setting_deg) <= 15.0)) return Bad(owner, "setting_deg", f.setting_deg, "[-15, 15] deg");
+  if (f.chordwise_panels < 4 || f.chordwise_panels > 40) {
+    return Bad(owner, "chordwise_panels", f.chordwise_panels, "[4, 40]");
+  }
+  if (f.spanwise_panels < 2 || f.spanwise_panels > 40) {
+    return Bad(owner, "spanwise_panels", f.spanwise_panels, "[2, 40]");
+  }
+  return absl::OkStatus();
+}
+
+absl::StatusOr<std::vector<lifting::RectangularFoil>> PlaceHydrofoil(const Hydrofoil& foil,
+                                                                    const mesh::Attitude& attitude,
+                                                                    bool symmetric_half) {
+  const std::string owner = absl::StrFormat("hydrofoil %s", foil.name);
+  const HydrofoilGeometry& g = foil.geometry;
+  if (absl::Status s = ValidateHydrofoil(owner.c_str(), g); !s.ok()) return s;
+  lifting::RectangularFoilOptions o;
+  o.chord_m = g.chord_m;
+  o.aspect_ratio = g.span_m / g.chord_m;
+  o.thickness_ratio = g.thickness_ratio;
+  o.angle_of_attack_rad = g.setting_deg * kRadPerDeg;
+  o.submergence_m = 0.0;  // quarter chord at the origin, moved below
+  o.chordwise_panels = g.chordwise_panels;
+  o.spanwise_panels = g.spanwise_panels;
+  const bool centreline = g.y_m == 0.0;
+  o.half_span = centreline && symmetric_half;
+  absl::StatusOr<lifting::RectangularFoil> wing = lifting::MakeRectangularFoil(o);
+  if (!wing.ok()) return wing.status();
+  const Eigen::Matrix3d rotation = mesh::BodyToEarthRotation(attitude);
+  std::vector<double> offsets;
+  if (centreline) {
+    offsets = {0.0};
+  } else if (symmetric_half) {
+    offsets = {g.y_m};
+  } else {
+    offsets = {g.y_m, -g.y_m};
+  }
+  std::vector<lifting::RectangularFoil> out;
+  for (const double y : offsets) {
+    lifting::RectangularFoil placed = *wing;
+    const Eigen::Vector3d position(g.x_m, y, g.z_m);
+    // p_earth = R (p_wing + position) + (0, 0, heave): a rigid motion of the wing's mesh.
+    const Eigen::Vector3d translation = rotation * position + Eigen::Vector3d(0.0, 0.0, attitude.heave_m);
+    placed.surface.body = wing->surface.body.Transformed(rotation, translation, wing->surface.body.symmetry());
+    for (lifting::TrailingEdgeStrip& s : placed.surface.strips) {
+      for (Eigen::Vector3d& e : s.edge) e = rotation * e + translation;
+    }
+    out.push_back(std::move(placed));
+  }
+  return out;
+}
+
+}  // namespace seaway::appendages
