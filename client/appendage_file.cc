@@ -4,6 +4,7 @@
 #include <cmath>
 #include <fstream>
 #include <map>
+#include <utility>
 #include <vector>
 
 #include "absl/strings/numbers.h"
@@ -26,6 +27,9 @@ const std::map<std::string, KindKeys>& Kinds() {
   static const auto* kinds = new std::map<std::string, KindKeys>{
       {"trim_flap", {{"chord_m", "span_m", "deflection_deg"}, {}}},
       {"interceptor", {{"height_m", "span_m", "equivalent_chord_m"}, {"fit"}}},
+      {"hydrofoil",
+       {{"span_m", "chord_m", "x_m", "z_m"},
+        {"y_m", "setting_deg", "thickness_ratio", "chordwise_panels", "spanwise_panels"}}},
   };
   return *kinds;
 }
@@ -47,7 +51,7 @@ absl::Status ParseAppendageText(const std::string& file_name, const std::string&
     if (fields.size() < 2) return error("expected NAME KIND key=value ...");
     const auto kind = Kinds().find(fields[1]);
     if (kind == Kinds().end()) {
-      return error(absl::StrFormat("kind '%s': allowed trim_flap, interceptor", fields[1]));
+      return error(absl::StrFormat("kind '%s': allowed trim_flap, interceptor, hydrofoil", fields[1]));
     }
     std::map<std::string, std::string> values;
     for (std::size_t i = 2; i < fields.size(); ++i) {
@@ -87,6 +91,39 @@ absl::Status ParseAppendageText(const std::string& file_name, const std::string&
       f->set_span_m(x);
       if (absl::Status s = number("deflection_deg", &x); !s.ok()) return s;
       f->set_deflection_deg(x);
+    } else if (fields[1] == "hydrofoil") {
+      v1::Hydrofoil* h = a.mutable_hydrofoil();
+      auto optional_number = [&](const std::string& key, double* v) -> absl::Status {
+        return values.count(key) ? number(key, v) : absl::OkStatus();
+      };
+      auto count = [&](const std::string& key, int* v) -> absl::Status {
+        if (!values.count(key)) return absl::OkStatus();
+        if (!absl::SimpleAtoi(values[key], v)) {
+          return error(absl::StrFormat("%s = '%s' is not an integer", key, values[key]));
+        }
+        return absl::OkStatus();
+      };
+      double span = 0, chord = 0, xm = 0, ym = 0, zm = 0, setting = 0, thickness = 0;
+      int chordwise = 0, spanwise = 0;
+      for (auto [key, v] : std::vector<std::pair<const char*, double*>>{
+               {"span_m", &span}, {"chord_m", &chord}, {"x_m", &xm}, {"z_m", &zm}}) {
+        if (absl::Status s = number(key, v); !s.ok()) return s;
+      }
+      for (auto [key, v] : std::vector<std::pair<const char*, double*>>{
+               {"y_m", &ym}, {"setting_deg", &setting}, {"thickness_ratio", &thickness}}) {
+        if (absl::Status s = optional_number(key, v); !s.ok()) return s;
+      }
+      if (absl::Status s = count("chordwise_panels", &chordwise); !s.ok()) return s;
+      if (absl::Status s = count("spanwise_panels", &spanwise); !s.ok()) return s;
+      h->set_span_m(span);
+      h->set_chord_m(chord);
+      h->set_x_m(xm);
+      h->set_y_m(ym);
+      h->set_z_m(zm);
+      h->set_setting_deg(setting);
+      h->set_thickness_ratio(thickness);
+      h->set_chordwise_panels(chordwise);
+      h->set_spanwise_panels(spanwise);
     } else {
       v1::Interceptor* b = a.mutable_interceptor();
       if (absl::Status s = number("height_m", &x); !s.ok()) return s;

@@ -4,9 +4,14 @@
 //
 //   NAME trim_flap chord_m=C span_m=S deflection_deg=D
 //   NAME interceptor height_m=H span_m=S equivalent_chord_m=L [fit=dawson-blount|villa-brizzolara]
+//   NAME hydrofoil span_m=S chord_m=C x_m=X z_m=Z [y_m=Y] [setting_deg=A] [thickness_ratio=T]
+//        [chordwise_panels=N] [spanwise_panels=M]
+//
+// A hydrofoil (hull.proto Hydrofoil) is panelled and solved with the hull: quarter chord at
+// (X, 0, Z) in the hull's frame (Y > 0: a pair of fins at +-Y), set A degrees nose up.
 //
 // NAME: [A-Za-z0-9_]{1,32}. Lengths in metres, the deflection in degrees (trailing edge down).
-// The server checks the ranges against the hull's transom (hull.proto TrimFlap, Interceptor).
+// The server checks the ranges (against the hull's transom for TrimFlap and Interceptor).
 
 #include <string>
 

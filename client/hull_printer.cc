@@ -49,6 +49,16 @@ std::string FormatHullDetails(const v1::Hull& hull) {
           absl::StrFormat("chord %.4g m, span %.4g m (of %.4g m), %.4g deg down, hinged at x = %.4f m, "
                           "z = %.4f m (Savitsky-Brown)",
                           f.chord_m(), f.span_m(), m.beam_m(), f.deflection_deg(), m.x_m(), m.z_m()));
+    } else if (a.has_hydrofoil()) {
+      const v1::Hydrofoil& h = a.hydrofoil();
+      const double t = h.thickness_ratio() == 0.0 ? 0.12 : h.thickness_ratio();
+      Row(out, absl::StrFormat("hydrofoil %s", a.name()),
+          absl::StrFormat("%s span %.4g m, chord %.4g m, NACA 00%02.0f, quarter chord at x = %.4f m, "
+                          "z = %.4f m%s, set %.4g deg nose up (panelled, solved with the hull)",
+                          h.y_m() > 0.0 ? "two fins of" : "one foil of", h.span_m(), h.chord_m(), 100.0 * t,
+                          h.x_m(), h.z_m(),
+                          h.y_m() > 0.0 ? absl::StrFormat(", y = +-%.4f m", h.y_m()) : std::string(),
+                          h.setting_deg()));
     } else {
       const v1::Interceptor& b = a.interceptor();
       Row(out, absl::StrFormat("interceptor %s", a.name()),
@@ -147,6 +157,16 @@ void WriteHullJson(const v1::Hull& hull, JsonWriter& json) {
           .Key("chord_m").Number(a.trim_flap().chord_m())
           .Key("span_m").Number(a.trim_flap().span_m())
           .Key("deflection_deg").Number(a.trim_flap().deflection_deg());
+    } else if (a.has_hydrofoil()) {
+      const v1::Hydrofoil& h = a.hydrofoil();
+      json.Key("kind").String("hydrofoil")
+          .Key("span_m").Number(h.span_m())
+          .Key("chord_m").Number(h.chord_m())
+          .Key("thickness_ratio").Number(h.thickness_ratio() == 0.0 ? 0.12 : h.thickness_ratio())
+          .Key("x_m").Number(h.x_m())
+          .Key("y_m").Number(h.y_m())
+          .Key("z_m").Number(h.z_m())
+          .Key("setting_deg").Number(h.setting_deg());
     } else {
       json.Key("kind").String("interceptor")
           .Key("height_m").Number(a.interceptor().height_m())

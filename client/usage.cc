@@ -38,12 +38,17 @@ Commands:
                       1-based panel numbers of the file and ranges, e.g. 1-8,12 (--mesh only)
       --transom-model on|off  the transom flow model for this hull (default on); off on a
                       hull with a transom is another hull (another id)
-      --appendage FILE  trim flaps and interceptors at the transom, one per line:
+      --appendage FILE  trim flaps and interceptors at the transom, and hydrofoils, one
+                      per line:
                       NAME trim_flap chord_m=C span_m=S deflection_deg=D
                       NAME interceptor height_m=H span_m=S equivalent_chord_m=L
                         [fit=dawson-blount|villa-brizzolara]
-                      (Savitsky-Brown flap model; interceptors as their equivalent flap);
-                      part of the hull's id; in calm water and runs
+                      NAME hydrofoil span_m=S chord_m=C x_m=X z_m=Z [y_m=Y]
+                        [setting_deg=A] [thickness_ratio=T] [chordwise_panels=N]
+                        [spanwise_panels=M]
+                      (Savitsky-Brown flap model; interceptors as their equivalent flap;
+                      hydrofoils panelled and solved with the hull, y_m > 0 a fin pair);
+                      part of the hull's id; in calm water, coefficients and runs
   hull list                      one line per stored hull
   hull show ID                   the hull's dimensions, hydrostatics and restoring matrix
   hull export ID --format gdf|nemoh|vtk|vtp --out FILE

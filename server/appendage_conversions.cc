@@ -43,9 +43,25 @@ absl::StatusOr<appendages::AppendageSet> AppendagesFromProto(
         out.interceptor.equivalent_chord_m = a.interceptor().equivalent_chord_m() + 0.0;  // -0 -> +0 (the id)
         out.interceptor.fit = FitFromProto(a.interceptor().fit());
         break;
+      case v1::Appendage::kHydrofoil: {
+        const v1::Hydrofoil& h = a.hydrofoil();
+        appendages::Hydrofoil foil;
+        foil.name = a.name();
+        foil.geometry.span_m = h.span_m() + 0.0;  // -0 -> +0 (the id), here and below
+        foil.geometry.chord_m = h.chord_m() + 0.0;
+        foil.geometry.thickness_ratio = h.thickness_ratio() == 0.0 ? 0.12 : h.thickness_ratio();
+        foil.geometry.x_m = h.x_m() + 0.0;
+        foil.geometry.y_m = h.y_m() + 0.0;
+        foil.geometry.z_m = h.z_m() + 0.0;
+        foil.geometry.setting_deg = h.setting_deg() + 0.0;
+        foil.geometry.chordwise_panels = h.chordwise_panels() == 0 ? 8 : h.chordwise_panels();
+        foil.geometry.spanwise_panels = h.spanwise_panels() == 0 ? 6 : h.spanwise_panels();
+        set.foils.push_back(std::move(foil));
+        continue;
+      }
       default:
         return absl::InvalidArgumentError(absl::StrFormat(
-            "appendages[%d] (\"%s\"): neither trim_flap nor interceptor is set", i, a.name()));
+            "appendages[%d] (\"%s\"): none of trim_flap, interceptor, hydrofoil is set", i, a.name()));
     }
     set.items.push_back(std::move(out));
   }
@@ -66,6 +82,18 @@ void ToProto(const appendages::TransomReference& mount, v1::AppendageMount* out)
   out->set_z_m(mount.z_m);
   out->set_beam_m(mount.beam_m);
   out->set_waterline_length_m(mount.waterline_length_m);
+}
+
+void HydrofoilLoadToProto(const appendages::Hydrofoil& foil, const Eigen::Vector2d& load,
+                          v1::AppendageLoad* out) {
+  out->set_name(foil.name);
+  out->set_deflection_deg(foil.geometry.setting_deg);
+  out->set_lift_n(load(0));
+  out->set_drag_n(0.0);
+  out->set_x_m(foil.geometry.x_m);
+  out->set_z_m(foil.geometry.z_m);
+  out->set_pitch_moment_n_m(load(1));
+  out->add_warnings("hydrofoil drag is not modelled (lift and moment from the flow solution)");
 }
 
 void ToProto(const appendages::AppendageLoad& load, v1::AppendageLoad* out) {
@@ -94,6 +122,12 @@ std::string AppendageKeyText(const appendages::AppendageSet& set) {
                                  a.interceptor.span_m, a.interceptor.equivalent_chord_m,
                                  static_cast<int>(a.interceptor.fit)));
     }
+  }
+  for (const appendages::Hydrofoil& f : set.foils) {
+    const appendages::HydrofoilGeometry& g = f.geometry;
+    absl::StrAppend(&text, absl::StrFormat(" hydrofoil:%s:%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%d,%d", f.name,
+                                           g.span_m, g.chord_m, g.thickness_ratio, g.x_m, g.y_m, g.z_m,
+                                           g.setting_deg, g.chordwise_panels, g.spanwise_panels));
   }
   return text;
 }

@@ -100,6 +100,9 @@ absl::StatusOr<v1::CalmWaterResult> CalmWaterCoordinator::Resolve(
   for (const appendages::AppendageLoad& load : result->appendage_loads) {
     ToProto(load, r.add_appendage_loads());
   }
+  for (std::size_t i = 0; i < result->foil_loads.size() && i < hull.appendages.foils.size(); ++i) {
+    HydrofoilLoadToProto(hull.appendages.foils[i], result->foil_loads[i], r.add_appendage_loads());
+  }
 
   storage::CalmWaterRow row;
   row.id = id;

@@ -55,7 +55,7 @@ absl::StatusOr<v1::Coefficients> CoefficientCalculator::Compute(
   // (core/motion/transom_radiation.h), as the runs use it.
   std::optional<motion::TransomModel> transom;
   std::optional<bem::RadiationImpulseResponse> source_route;
-  if (hull->hull.transom().model_on()) {
+  if (hull->hull.transom().model_on() || !hull->appendages.foils.empty()) {
     absl::StatusOr<bem::RadiationImpulseResponse> source =
         bem::ComputeRadiationImpulseResponse(*prepared->tables);
     if (!source.ok()) return source.status();
@@ -63,9 +63,12 @@ absl::StatusOr<v1::Coefficients> CoefficientCalculator::Compute(
     mesh::Attitude attitude;
     attitude.heave_m = prepared->key.heave_m;
     attitude.trim_rad = prepared->key.trim_rad;
+    absl::StatusOr<std::vector<lifting::RectangularFoil>> foils = FoilsAtAttitude(*hull, attitude);
+    if (!foils.ok()) return foils.status();
     absl::StatusOr<std::optional<motion::TransomModel>> t = motion::TransomModelIfAny(
         *prepared->tables, SurfaceAtAttitude(*hull, attitude), *source_route,
-        motion::SeakeepingModelOptions{}.transom_waterline_snap, /*steps=*/0, cancel);
+        motion::SeakeepingModelOptions{}.transom_waterline_snap, /*steps=*/0, cancel, *foils,
+        hull->hull.transom().model_on());
     if (!t.ok()) return t.status();
     if (t->has_value()) {
       transom = std::move(**t);
@@ -73,9 +76,12 @@ absl::StatusOr<v1::Coefficients> CoefficientCalculator::Compute(
       const motion::TransomHydrodynamics* flow = transom->flow.get();
       options.diffraction = [flow](double omega, double heading) { return flow->Diffraction(omega, heading); };
       options.diffraction_modes = flow->modes();
-      out.add_warnings(
-          "transom model on: the radiation and the diffraction of surge, heave and pitch carry "
-          "the transom flow (source-doublet problem with the wake); the other modes do not");
+      out.add_warnings(flow->has_foils()
+          ? "hydrofoils: the radiation and the diffraction of surge, heave and pitch carry the "
+            "hull's source-doublet problem with the foils and their wakes (and the transom flow "
+            "when the transom model is on); the other modes do not"
+          : "transom model on: the radiation and the diffraction of surge, heave and pitch carry "
+            "the transom flow (source-doublet problem with the wake); the other modes do not");
     } else {
       options.radiation = &*source_route;  // no transom: the source route, computed once
     }

@@ -6,6 +6,7 @@
 #include "core/mesh/attitude.h"
 #include "core/motion/seakeeping_run.h"
 #include "server/cancel_watcher.h"
+#include "server/stored_hull.h"
 #include "server/hydrodynamics_conversions.h"
 
 namespace seaway::server {
@@ -71,6 +72,10 @@ absl::StatusOr<std::shared_ptr<const motion::SeakeepingModel>> CoreRunExecutor::
   motion::SeakeepingModelOptions model_options;
   model_options.transom_model = hull.hull.transom().model_on();
   model_options.cancel = cancel;
+  // The hull's hydrofoils ride with it, in the source-doublet problem of the radiation.
+  absl::StatusOr<std::vector<lifting::RectangularFoil>> foils = FoilsAtAttitude(hull, attitude);
+  if (!foils.ok()) return foils.status();
+  model_options.foils = *std::move(foils);
   absl::StatusOr<std::shared_ptr<const motion::SeakeepingModel>> model =
       motion::SeakeepingModel::Create(*prepared.tables, SurfaceAtAttitude(hull, attitude),
                                       *hydrostatics, model_options);

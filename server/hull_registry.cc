@@ -247,12 +247,19 @@ absl::StatusOr<v1::RegisterHullResponse> HullRegistry::Register(
   mesh::ApplyMassProperties(mass, *env, *hydrostatics);
   hydrostatics->mass_assumed = mass_assumed;
 
-  // Trim flaps and interceptors sit on the transom edge of the wetted hull.
+  // Trim flaps and interceptors sit on the transom edge of the wetted hull; hydrofoils where
+  // they are given.
   appendages::AppendageSet appendage_set;
   if (!request.appendages().empty()) {
-    absl::StatusOr<appendages::TransomReference> mount = appendages::TransomMountOf(*wetted);
-    if (!mount.ok()) return absl::InvalidArgumentError(mount.status().message());
-    absl::StatusOr<appendages::AppendageSet> set = AppendagesFromProto(request.appendages(), *mount);
+    bool transom_items = false;
+    for (const v1::Appendage& a : request.appendages()) transom_items = transom_items || !a.has_hydrofoil();
+    appendages::TransomReference reference;
+    if (transom_items) {
+      absl::StatusOr<appendages::TransomReference> mount = appendages::TransomMountOf(*wetted);
+      if (!mount.ok()) return absl::InvalidArgumentError(mount.status().message());
+      reference = *mount;
+    }
+    absl::StatusOr<appendages::AppendageSet> set = AppendagesFromProto(request.appendages(), reference);
     if (!set.ok()) return set.status();
     appendage_set = std::move(*set);
   }
@@ -285,10 +292,8 @@ absl::StatusOr<v1::RegisterHullResponse> HullRegistry::Register(
   *hull.mutable_transom() = TransomToProto(*wetted, *transom, request.transom_model());
   for (std::string& w : mesh::MeshQualityWarnings(*wetted)) hull.add_warnings(std::move(w));
   for (std::string& w : transom->warnings) hull.add_warnings(std::move(w));
-  if (!appendage_set.empty()) {
-    *hull.mutable_appendages() = request.appendages();
-    ToProto(appendage_set.transom, hull.mutable_appendage_mount());
-  }
+  if (!appendage_set.empty()) *hull.mutable_appendages() = request.appendages();
+  if (!appendage_set.items.empty()) ToProto(appendage_set.transom, hull.mutable_appendage_mount());
   record.record = hull.SerializeAsString();
 
   absl::StatusOr<bool> inserted = store_->Insert(record);

@@ -35,6 +35,23 @@ mesh::PanelMesh WithAppendagePanels(const mesh::PanelMesh& hull, const Appendage
     p.tag = mesh::PanelTag::kAppendage;
     panels.push_back(p);
   }
+  // Hydrofoils: their panelled surfaces as placed at attitude zero (valid by construction: the
+  // set is validated; a placement error draws nothing).
+  for (const Hydrofoil& f : set.foils) {
+    absl::StatusOr<std::vector<lifting::RectangularFoil>> placed = PlaceHydrofoil(f, mesh::Attitude{}, half);
+    if (!placed.ok()) continue;
+    for (const lifting::RectangularFoil& w : *placed) {
+      const std::int32_t base = static_cast<std::int32_t>(vertices.size());
+      vertices.insert(vertices.end(), w.surface.body.vertices().begin(), w.surface.body.vertices().end());
+      for (mesh::Panel p : w.surface.body.panels()) {
+        for (std::int32_t& v : p.vertices) {
+          if (v != mesh::kNoVertex) v += base;
+        }
+        p.tag = mesh::PanelTag::kAppendage;
+        panels.push_back(p);
+      }
+    }
+  }
   return mesh::PanelMesh(std::move(vertices), std::move(panels), hull.symmetry(), hull.transom_edge());
 }
 

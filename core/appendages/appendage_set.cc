@@ -14,9 +14,23 @@ constexpr double kDegPerRad = 180.0 / 3.14159265358979323846;
 }  // namespace
 
 absl::Status AppendageSet::Validate() const {
-  if (static_cast<int>(items.size()) > kMaxAppendages) {
+  if (static_cast<int>(items.size() + foils.size()) > kMaxAppendages) {
     return absl::InvalidArgumentError(absl::StrFormat(
-        "appendages: %d given, at most %d allowed", items.size(), kMaxAppendages));
+        "appendages: %d given, at most %d allowed", items.size() + foils.size(), kMaxAppendages));
+  }
+  std::set<std::string> names;
+  for (std::size_t i = 0; i < foils.size(); ++i) {
+    const Hydrofoil& f = foils[i];
+    if (!analysis::IsValidChannelName(f.name)) {
+      return absl::InvalidArgumentError(absl::StrFormat(
+          "hydrofoil %d: name \"%s\" must be 1-32 characters of [A-Za-z0-9_]", i + 1, f.name));
+    }
+    if (!names.insert(f.name).second) {
+      return absl::InvalidArgumentError(
+          absl::StrFormat("hydrofoil %d: name \"%s\" is used twice", i + 1, f.name));
+    }
+    const std::string owner = absl::StrFormat("hydrofoil %s", f.name);
+    if (absl::Status s = ValidateHydrofoil(owner.c_str(), f.geometry); !s.ok()) return s;
   }
   if (items.empty()) return absl::OkStatus();
   if (!(transom.beam_m > 0.0) || !std::isfinite(transom.beam_m) || !std::isfinite(transom.x_m) ||
@@ -25,7 +39,6 @@ absl::Status AppendageSet::Validate() const {
         "appendages: the hull has no transom to mount them on (beam at the transom %g m)",
         transom.beam_m));
   }
-  std::set<std::string> names;
   for (std::size_t i = 0; i < items.size(); ++i) {
     const Appendage& a = items[i];
     if (!analysis::IsValidChannelName(a.name)) {

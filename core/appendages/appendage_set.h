@@ -1,6 +1,7 @@
 #pragma once
-// The transom appendages of a hull (trim flaps and interceptors) and their loads on it: the
-// semi-empirical models of trim_flap.h and interceptor.h, placed at the hull's transom.
+// The appendages of a hull: the transom appendages (trim flaps and interceptors) and their
+// loads on it, the semi-empirical models of trim_flap.h and interceptor.h placed at the hull's
+// transom; and the panelled hydrofoils (hydrofoil.h), whose loads come from the flow solution.
 //
 // Frame: the hull's body frame (x forward, y to port, z up, origin on the calm waterplane).
 // A flap is hinged and an interceptor mounted at the transom edge, at (transom.x_m, 0,
@@ -21,6 +22,7 @@
 #include <Eigen/Core>
 
 #include "absl/status/status.h"
+#include "core/appendages/hydrofoil.h"
 #include "core/appendages/interceptor.h"
 #include "core/appendages/trim_flap.h"
 #include "core/mesh/attitude.h"
@@ -48,11 +50,15 @@ struct Appendage {
 inline constexpr int kMaxAppendages = 16;
 
 struct AppendageSet {
-  TransomReference transom;
-  std::vector<Appendage> items;
-  bool empty() const { return items.empty(); }
-  // InvalidArgument naming "appendage <name>" (or its index) and the field: bad names or
-  // duplicates, more than kMaxAppendages, geometry out of range, no transom (beam <= 0).
+  TransomReference transom;       // needed by the items only
+  std::vector<Appendage> items;   // trim flaps and interceptors (the loads below)
+  // Panelled hydrofoils (hydrofoil.h): not in the loads below; solved with the hull in its
+  // source-doublet flow (calm water, radiation, diffraction). They share the items' names.
+  std::vector<Hydrofoil> foils;
+  bool empty() const { return items.empty() && foils.empty(); }
+  // InvalidArgument naming "appendage <name>" / "hydrofoil <name>" (or its index) and the
+  // field: bad names or duplicates (over items and foils), more than kMaxAppendages in all,
+  // geometry out of range, items without a transom (beam <= 0).
   absl::Status Validate() const;
 };
 

@@ -4,13 +4,10 @@
 #include <chrono>
 #include <cmath>
 #include <optional>
-#include <set>
-#include <string>
 
 #include <Eigen/LU>
 
 #include "absl/strings/str_format.h"
-#include "core/analysis/channel_name.h"
 #include "core/bem/hydrodynamic_coefficients.h"
 #include "core/bem/influence_tables.h"
 #include "core/bem/radiation_impulse.h"
@@ -32,7 +29,7 @@ constexpr double kMaxSteadyForceOverWeight = 3.0;  // |dynamic heave force| / we
 // Whether the steady flow at u on `wetted` is the source-doublet one (transom_steady_flow.h).
 bool UsesSourceDoublet(const mesh::PanelMesh& wetted, double u, const CalmWaterOptions& o) {
   if (u == 0.0) return false;
-  return o.source_doublet_for_every_hull || !o.foils.empty() ||
+  return o.source_doublet_for_every_hull || !o.appendages.foils.empty() ||
          (o.transom_model && mesh::DescribeTransom(wetted).has_transom());
 }
 
@@ -247,9 +244,9 @@ absl::StatusOr<Eigen::Vector2d> CalmWaterSteadyForce(const mesh::PanelMesh& wett
     // The foils at this attitude; each yields one wing on a half hull (the mirror fin implied).
     std::vector<lifting::RectangularFoil> wings;
     std::vector<int> owner;
-    for (std::size_t i = 0; i < o.foils.size(); ++i) {
+    for (std::size_t i = 0; i < o.appendages.foils.size(); ++i) {
       absl::StatusOr<std::vector<lifting::RectangularFoil>> placed =
-          appendages::PlaceHydrofoil(o.foils[i], att, wetted.symmetry().about_y0);
+          appendages::PlaceHydrofoil(o.appendages.foils[i], att, wetted.symmetry().about_y0);
       if (!placed.ok()) return placed.status();
       for (lifting::RectangularFoil& w : *placed) {
         wings.push_back(std::move(w));
@@ -259,7 +256,7 @@ absl::StatusOr<Eigen::Vector2d> CalmWaterSteadyForce(const mesh::PanelMesh& wett
     absl::StatusOr<TransomSteadyFlow> flow = SolveTransomSteadyFlow(wetted, att.heave_m, u, so, wings);
     if (!flow.ok()) return flow.status();
     if (foil_force != nullptr) {
-      foil_force->assign(o.foils.size(), Eigen::Vector2d::Zero());
+      foil_force->assign(o.appendages.foils.size(), Eigen::Vector2d::Zero());
       for (std::size_t k = 0; k < wings.size(); ++k) {
         (*foil_force)[static_cast<std::size_t>(owner[k])] += flow->foil_force[k];
       }
@@ -315,28 +312,7 @@ absl::Status CalmWaterOptions::Validate() const {
     return absl::InvalidArgumentError(absl::StrFormat(
         "transom_waterline_snap = %g is outside [1e-6, 0.4]", transom_waterline_snap));
   }
-  if (absl::Status s = appendages.Validate(); !s.ok()) return s;
-  if (static_cast<int>(foils.size() + appendages.items.size()) > appendages::kMaxAppendages) {
-    return absl::InvalidArgumentError(absl::StrFormat(
-        "appendages: %d trim flaps, interceptors and hydrofoils given, at most %d allowed",
-        foils.size() + appendages.items.size(), appendages::kMaxAppendages));
-  }
-  std::set<std::string> names;
-  for (const appendages::Appendage& a : appendages.items) names.insert(a.name);
-  for (std::size_t i = 0; i < foils.size(); ++i) {
-    const appendages::Hydrofoil& f = foils[i];
-    if (!analysis::IsValidChannelName(f.name)) {
-      return absl::InvalidArgumentError(absl::StrFormat(
-          "hydrofoil %d: name \"%s\" must be 1-32 characters of [A-Za-z0-9_]", i + 1, f.name));
-    }
-    if (!names.insert(f.name).second) {
-      return absl::InvalidArgumentError(
-          absl::StrFormat("hydrofoil %d: name \"%s\" is used twice", i + 1, f.name));
-    }
-    const std::string owner = absl::StrFormat("hydrofoil %s", f.name);
-    if (absl::Status s = appendages::ValidateHydrofoil(owner.c_str(), f.geometry); !s.ok()) return s;
-  }
-  return absl::OkStatus();
+  return appendages.Validate();
 }
 
 absl::StatusOr<CalmWaterResult> SolveCalmWaterAttitude(const mesh::PanelMesh& surface,
@@ -387,7 +363,7 @@ absl::StatusOr<CalmWaterResult> SolveCalmWaterAttitude(const mesh::PanelMesh& su
   out.trim_deg = (out.running.trim_rad - out.rest.trim_rad) * 180.0 / kPi;
   out.rise_of_cog_m = mesh::BodyToEarth(out.running, mass.centre_of_gravity_m).z() -
                       mesh::BodyToEarth(out.rest, mass.centre_of_gravity_m).z();
-  if (!options.foils.empty() && !out.iterations.empty()) out.foil_loads = out.iterations.back().foil_force;
+  if (!options.appendages.foils.empty() && !out.iterations.empty()) out.foil_loads = out.iterations.back().foil_force;
   if (!options.appendages.empty()) {
     out.appendage_loads = appendages::AppendageLoads(
         options.appendages,

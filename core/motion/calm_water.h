@@ -35,7 +35,6 @@
 
 #include "absl/status/statusor.h"
 #include "core/appendages/appendage_set.h"
-#include "core/appendages/hydrofoil.h"
 #include "core/bem/cancel_flag.h"
 #include "core/mesh/attitude.h"
 #include "core/mesh/hydrostatics.h"
@@ -57,11 +56,10 @@ struct CalmWaterOptions {
   const bem::CancelFlag* cancel = nullptr;
   // Trim flaps and interceptors at the transom (appendages/appendage_set.h, body frame of
   // `surface`): their semi-empirical lift, drag and moment at each attitude join the imbalance.
-  appendages::AppendageSet appendages;
-  // Panelled hydrofoils (appendages/hydrofoil.h, body frame of `surface`): solved with the hull
+  // Its panelled hydrofoils (appendages.foils, appendages/hydrofoil.h) are solved with the hull
   // in its source-doublet steady flow (transom_steady_flow.h), which they therefore select for
-  // every hull (with or without a transom); their names share the appendages' name space.
-  std::vector<appendages::Hydrofoil> foils;
+  // every hull (with or without a transom).
+  appendages::AppendageSet appendages;
   // The transom model (issue 6): when the wetted hull at an attitude carries a transom (tagged
   // face and edge), its steady disturbance comes from the source-doublet solver with the dry
   // transom and the shed wake (lifting/unsteady_lifting.h, steady state in one solve, lag sums
@@ -90,7 +88,7 @@ struct CalmWaterIteration {
   mesh::Attitude attitude;                                       // where the tables were built
   Eigen::Vector2d steady_force = Eigen::Vector2d::Zero();        // heave N, pitch N m (dynamic)
   Eigen::Vector2d appendage_force = Eigen::Vector2d::Zero();     // heave N, pitch N m
-  // Per hydrofoil (options.foils order): its lift N and pitch moment N m, part of steady_force.
+  // Per hydrofoil (options.appendages.foils order): its lift N and pitch moment N m, part of steady_force.
   std::vector<Eigen::Vector2d> foil_force;
   Eigen::Vector2d imbalance = Eigen::Vector2d::Zero();           // total heave N, pitch N m
 };
@@ -115,7 +113,7 @@ struct CalmWaterResult {
   std::vector<CalmWaterIteration> iterations;
   // The appendages' loads at the running attitude (options.appendages order; empty without).
   std::vector<appendages::AppendageLoad> appendage_loads;
-  // The hydrofoils' loads (options.foils order; empty without): lift N (up) and pitch moment
+  // The hydrofoils' loads (options.appendages.foils order; empty without): lift N (up) and pitch moment
   // N m (bow down, about the body origin) from the last evaluation of the running iteration,
   // whose attitude is the running one to within the tolerances.
   std::vector<Eigen::Vector2d> foil_loads;
@@ -126,7 +124,7 @@ struct CalmWaterResult {
 // body origin at (0, 0, heave)) on `wetted` (the wetted hull at `attitude`, earth-aligned) at
 // speed u (m/s, >= 0; 0 gives zero): the source route's pressure above or, with
 // options.transom_model and a transom on `wetted` (or options.source_doublet_for_every_hull),
-// the source-doublet solver's (transom_steady_flow.h), with options.foils placed at
+// the source-doublet solver's (transom_steady_flow.h), with options.appendages.foils placed at
 // `attitude` (their loads, per foil, in *foil_force when given). One evaluation of the
 // iteration. InvalidArgument for bad options or u outside [0, 100] m/s; errors of the table
 // builds and of the foils' placement.

@@ -1,5 +1,5 @@
 // A panelled hydrofoil in the calm-water iteration (core/motion/calm_water.h with
-// CalmWaterOptions::foils): the foil is solved with the hull in its source-doublet steady flow
+// CalmWaterOptions::appendages.foils): the foil is solved with the hull in its source-doublet steady flow
 // and the equilibrium moves by the foil's load over the hull's restoring. Reference: linear
 // hydrostatics, C (d heave, d trim) = (L, M), C the heave-pitch block of the restoring at the
 // bare running attitude, (L, M) the foil's lift and moment at the new attitude (foil_loads).
@@ -60,7 +60,7 @@ TEST(HydrofoilCalmWaterTest, AFoilMovesTheEquilibriumByItsLoadOverTheRestoring) 
   foil.geometry.setting_deg = 4.0;
   foil.geometry.chordwise_panels = 6;
   foil.geometry.spanwise_panels = 4;
-  o.foils = {foil};
+  o.appendages.foils = {foil};
   absl::StatusOr<CalmWaterResult> with = SolveCalmWaterAttitude(*hull, mp, u, o);
   ASSERT_TRUE(with.ok()) << with.status();
   ASSERT_EQ(with->foil_loads.size(), 1u);

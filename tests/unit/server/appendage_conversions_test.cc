@@ -58,7 +58,7 @@ TEST(AppendageConversionsTest, RefusalsNameTheAppendageAndField) {
   list = FlapAndBlade();
   list[0].clear_trim_flap();
   EXPECT_THAT(AppendagesFromProto(list, kMount).status().message(),
-              HasSubstr("appendages[0] (\"flaps\"): neither trim_flap nor interceptor is set"));
+              HasSubstr("appendages[0] (\"flaps\"): none of trim_flap, interceptor, hydrofoil is set"));
   list = FlapAndBlade();
   list[0].mutable_trim_flap()->set_chord_m(std::nan(""));
   EXPECT_THAT(AppendagesFromProto(list, kMount).status().message(),
@@ -75,6 +75,43 @@ TEST(AppendageConversionsTest, KeyTextIsEmptyWithoutAppendagesAndBlindToNegative
   ASSERT_TRUE(a.ok() && b.ok());
   EXPECT_EQ(AppendageKeyText(*a), AppendageKeyText(*b));
   EXPECT_THAT(AppendageKeyText(*a), HasSubstr(" flap:flaps:0.59999999999999998,6,0 "));
+}
+
+// A hydrofoil: every field, the defaults of unset thickness and panel counts, no mount needed
+// (a hull without a transom), its part of the key, and names shared with the flaps.
+TEST(AppendageConversionsTest, HydrofoilsCarryEveryFieldAndTheirDefaults) {
+  google::protobuf::RepeatedPtrField<v1::Appendage> list;
+  v1::Appendage* a = list.Add();
+  a->set_name("tfoil");
+  v1::Hydrofoil* h = a->mutable_hydrofoil();
+  h->set_span_m(1.2);
+  h->set_chord_m(0.3);
+  h->set_x_m(-1.2);
+  h->set_y_m(-0.0);
+  h->set_z_m(-0.8);
+  h->set_setting_deg(3.0);
+  absl::StatusOr<appendages::AppendageSet> set = AppendagesFromProto(list, appendages::TransomReference{});
+  ASSERT_TRUE(set.ok()) << set.status();
+  ASSERT_EQ(set->foils.size(), 1u);
+  EXPECT_TRUE(set->items.empty());
+  const appendages::HydrofoilGeometry& g = set->foils[0].geometry;
+  EXPECT_EQ(g.span_m, 1.2);
+  EXPECT_EQ(g.chord_m, 0.3);
+  EXPECT_EQ(g.thickness_ratio, 0.12);
+  EXPECT_EQ(g.x_m, -1.2);
+  EXPECT_FALSE(std::signbit(g.y_m));
+  EXPECT_EQ(g.z_m, -0.8);
+  EXPECT_EQ(g.setting_deg, 3.0);
+  EXPECT_EQ(g.chordwise_panels, 8);
+  EXPECT_EQ(g.spanwise_panels, 6);
+  EXPECT_THAT(AppendageKeyText(*set), HasSubstr(" hydrofoil:tfoil:1.2,0.29999999999999999,0.12,-1.2,0,-0.80000000000000004,3,8,6"));
+  h->set_z_m(0.5);
+  EXPECT_THAT(AppendagesFromProto(list, appendages::TransomReference{}).status().message(),
+              HasSubstr("hydrofoil tfoil: z_m = 0.5 is outside"));
+  h->set_z_m(-0.8);
+  *list.Add() = FlapAndBlade()[0];
+  list[1].set_name("tfoil");
+  EXPECT_THAT(AppendagesFromProto(list, kMount).status().message(), HasSubstr("\"tfoil\" is used twice"));
 }
 
 }  // namespace

@@ -1,0 +1,75 @@
+#!/usr/bin/env bash
+# Integration test of panelled hydrofoils (issue 8) on a real seaway-server: a Wigley III
+# (`wigley:panels=200`, no transom) registered with an appendage file holding one hydrofoil
+# (chord 0.3 m, span 1.2 m, 0.8 m down, aft): hull show lists it (text and --json), it changes
+# the hull's id, the VTK export draws its panels, bad foils are refused naming the file, line
+# or field; in calm water at 5 kn the foil's lift is reported; its heave damping appears in
+# the coefficients (at omega_e 1 rad/s the quasi-steady estimate 1/2 rho U S C_L_alpha is
+# about 2 kN s/m for this AR 4 foil, against about 0.1 kN s/m of the bare hull).
+# Usage: hydrofoil_test.sh SERVER_BIN CLIENT_BIN TEST_DATA_DIR
+set -u
+SERVER_BIN=$1
+CLIENT_BIN=$2
+WORK=$(mktemp -d)
+trap 'kill -KILL ${SERVER_PID:-0} 2>/dev/null; rm -rf "$WORK"' EXIT
+source "$(dirname "$0")/server_lifecycle.sh"
+
+sw() { "$CLIENT_BIN" --timeout 300 "$@"; }
+start_server "$WORK/data"
+HULL=(--builtin wigley:panels=200 --gyradius 0.6,1.0,1.0)
+
+cat >"$WORK/foil.txt" <<'TXT'
+# a foil under the aft body, set 3 deg nose up
+tfoil hydrofoil span_m=1.2 chord_m=0.3 x_m=-1.2 z_m=-0.8 setting_deg=3 chordwise_panels=6 spanwise_panels=4
+TXT
+out=$(sw --json hull add "Wigley foil" "${HULL[@]}" --appendage "$WORK/foil.txt") || fail "hull add: $out"
+FOIL=$(echo "$out" | json_string id)
+echo "$out" | grep -q '"appendages":\[{"name":"tfoil","kind":"hydrofoil","span_m":1.2' \
+  || fail "no hydrofoil in the JSON: $out"
+out=$(sw --json hull add "Wigley" "${HULL[@]}") || fail "hull add bare: $out"
+BARE=$(echo "$out" | json_string id)
+[ "$FOIL" != "$BARE" ] || fail "the hydrofoil did not change the hull's id"
+show=$(sw hull show "$FOIL") || fail "hull show: $show"
+echo "$show" | grep -q "hydrofoil tfoil .*one foil of span 1.2 m, chord 0.3 m, NACA 0012, quarter chord at x = -1.2000 m, z = -0.8000 m, set 3 deg" \
+  || fail "hull show does not describe the foil: $show"
+
+# The VTK picture draws the foil's panels (half mesh: 2 sides x 6 x 4 + 6 tip-cap panels).
+sw hull export "$FOIL" --format vtk --out "$WORK/foil.vtk" >/dev/null || fail "export vtk"
+sw hull export "$BARE" --format vtk --out "$WORK/bare.vtk" >/dev/null || fail "export bare vtk"
+polys() { awk '$1 == "POLYGONS" { print $2 }' "$1"; }
+[ "$(polys "$WORK/foil.vtk")" -eq $(( $(polys "$WORK/bare.vtk") + 54 )) ] \
+  || fail "the VTK export does not carry the foil: $(polys "$WORK/foil.vtk") vs $(polys "$WORK/bare.vtk") polygons"
+
+# Refusals naming the file and line, or the foil and field.
+printf 'f hydrofoil span_m=1.2 chord_m=0.3 x_m=-1.2\n' >"$WORK/bad1.txt"
+expect_error INVALID_ARGUMENT "bad1.txt:1: hydrofoil: z_m is missing" \
+  hull add bad "${HULL[@]}" --appendage "$WORK/bad1.txt"
+printf '\nf hydrofoil span_m=1.2 chord_m=0.3 x_m=-1.2 z_m=-0.8 flap=1\n' >"$WORK/bad2.txt"
+expect_error INVALID_ARGUMENT "bad2.txt:2: hydrofoil: unknown key 'flap'" \
+  hull add bad "${HULL[@]}" --appendage "$WORK/bad2.txt"
+printf 'f hydrofoil span_m=1.2 chord_m=0.3 x_m=-1.2 z_m=-0.1\n' >"$WORK/bad3.txt"
+expect_error INVALID_ARGUMENT "hydrofoil f: z_m = -0.1 is outside .* (submerged by at least half a chord)" \
+  hull add bad "${HULL[@]}" --appendage "$WORK/bad3.txt"
+printf 'f hydrofoil span_m=1.2 chord_m=0.3 x_m=-1.2 z_m=-0.8 y_m=0.4\n' >"$WORK/bad4.txt"
+expect_error INVALID_ARGUMENT "hydrofoil f: y_m = 0.4 must be 0 (a centreline foil) or in (span_m / 2, 100" \
+  hull add bad "${HULL[@]}" --appendage "$WORK/bad4.txt"
+
+# Calm water: the foil's lift and moment at the running attitude.
+cw=$(sw calm-water "$FOIL" --speed-kn 5) || fail "calm water: $cw"
+echo "$cw" | grep -q "^appendages at the running attitude" || fail "no appendage table: $cw"
+lift=$(echo "$cw" | awk '$2 == "tfoil" { print $4 }')
+echo "calm water 5 kn: foil lift $lift N"
+awk -v l="$lift" 'BEGIN { exit !(l > 50 && l < 300) }' || fail "foil lift '$lift' N is not 50-300 N: $cw"
+echo "$cw" | grep -q "note: hydrofoil drag is not modelled" || fail "no drag note: $cw"
+
+# Coefficients: the foil damps heave.
+sw coefficients "$FOIL" --speed-kn 5 --omega 1:2:2 --out "$WORK/f" >"$WORK/f.out" 2>&1 || fail "coefficients: $(cat "$WORK/f.out")"
+sw coefficients "$BARE" --speed-kn 5 --omega 1:2:2 --out "$WORK/b" >"$WORK/b.out" 2>&1 || fail "coefficients bare: $(cat "$WORK/b.out")"
+grep -q "warning: hydrofoils: the radiation and the diffraction" "$WORK/f.out" || fail "no hydrofoil note: $(cat "$WORK/f.out")"
+b33() { awk -F, '!/^#/ && $1 == 1 && $2 == 3 && $3 == 3 { print $5 }' "$1"; }
+BF=$(b33 "$WORK/f_radiation.csv"); BB=$(b33 "$WORK/b_radiation.csv")
+echo "B33 at omega_e 1 rad/s: with the foil $BF kg/s, bare $BB kg/s"
+awk -v f="$BF" -v b="$BB" 'BEGIN { exit !(f - b > 1000 && f - b < 3000) }' \
+  || fail "the foil's heave damping $BF - $BB kg/s is not 1000-3000 kg/s"
+stop_server
+echo "PASS"
