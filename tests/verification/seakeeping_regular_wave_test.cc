@@ -25,6 +25,7 @@
 #include <Eigen/QR>
 #include <gtest/gtest.h>
 
+#include "core/appendages/hydrofoil.h"
 #include "core/bem/harmonic_response.h"
 #include "core/bem/influence_tables.h"
 #include "core/bem/radiation_impulse.h"
@@ -205,6 +206,38 @@ TEST(SeakeepingRegularWaveTest, RunWithTheTransomFlowMatchesItsRao) {
   }
   std::printf("PHF 25 kn head seas, transom flow, a = 0.05 m: run / RAO (heave, pitch)\n");
   CompareRunsWithRaos(**model, *hs, wetted->LengthX(), 0.05, {1.0, 1.5, 2.0, 3.0},
+                      {FroudeKrylovModel::kLinear});
+}
+
+// The same with a panelled hydrofoil in the radiation and the diffraction (core/appendages/
+// hydrofoil.h: the hull's source-doublet problem with the foil and its wake, for surge, heave
+// and pitch): the Wigley III case with a NACA 0012 foil of chord 0.125 m and span 0.5 m at
+// x = -0.5 m, 0.45 m down (2 chords below the keel). Linear model; the bounds of the Wigley case.
+// Measured at lambda / L 1, 1.25, 1.5, 2: heave within 0.14 %, pitch within 0.02 %, phases
+// within 0.04 deg.
+TEST(SeakeepingRegularWaveTest, RunWithAHydrofoilMatchesItsRao) {
+  const test_support::WigleySeakeepingCase wigley = test_support::MakeWigleySeakeepingCase(0.3);
+  ASSERT_TRUE(wigley.ok());
+  appendages::Hydrofoil foil;
+  foil.name = "tfoil";
+  foil.geometry.span_m = 0.5;
+  foil.geometry.chord_m = 0.125;
+  foil.geometry.x_m = -0.5;
+  foil.geometry.z_m = -0.45;
+  foil.geometry.chordwise_panels = 6;
+  foil.geometry.spanwise_panels = 4;
+  absl::StatusOr<std::vector<lifting::RectangularFoil>> placed =
+      appendages::PlaceHydrofoil(foil, mesh::Attitude{}, wigley.surface.symmetry().about_y0);
+  ASSERT_TRUE(placed.ok()) << placed.status();
+  SeakeepingModelOptions mo;
+  mo.foils = *placed;
+  absl::StatusOr<std::shared_ptr<const SeakeepingModel>> model =
+      SeakeepingModel::Create(*wigley.tables, wigley.surface, wigley.hydrostatics, mo);
+  ASSERT_TRUE(model.ok()) << model.status();
+  ASSERT_TRUE((*model)->transom_flow());
+  ASSERT_TRUE((*model)->transom_hydrodynamics()->has_foils());
+  std::printf("Wigley III Fn 0.3 head seas with a hydrofoil, a = %.3f m: run / RAO (heave, pitch)\n", kAmplitude);
+  CompareRunsWithRaos(**model, wigley.hydrostatics, kL, kAmplitude, {1.0, 1.25, 1.5, 2.0},
                       {FroudeKrylovModel::kLinear});
 }
 
