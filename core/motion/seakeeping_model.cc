@@ -68,6 +68,15 @@ absl::StatusOr<std::shared_ptr<const SeakeepingModel>> SeakeepingModel::Create(
   std::shared_ptr<SeakeepingModel> m(new SeakeepingModel());
   m->tables_ = &tables;
   m->hull_surface_ = hull_surface.symmetry().about_y0 ? hull_surface.Mirrored() : hull_surface;
+  m->pressure_surface_ = m->hull_surface_;
+  if (transom != nullptr && transom->has_transom()) {
+    std::vector<mesh::Panel> shell;
+    for (const mesh::Panel& p : m->hull_surface_.panels()) {
+      if (p.tag != mesh::PanelTag::kTransom) shell.push_back(p);
+    }
+    m->pressure_surface_ = mesh::PanelMesh(m->hull_surface_.vertices(), std::move(shell),
+                                           m->hull_surface_.symmetry(), m->hull_surface_.transom_edge());
+  }
   m->hydrostatics_ = hydrostatics;
   m->radiation_ = *std::move(r);
   m->transom_ = std::move(transom);

@@ -72,6 +72,16 @@ class SeakeepingModel {
   double density_kg_m3() const { return tables_->options().water_density_kg_m3; }
   const mesh::Hydrostatics& hydrostatics() const { return hydrostatics_; }
   const mesh::PanelMesh& hull_surface() const { return hull_surface_; }
+  // The surface of the actual-hull hydrostatic and Froude-Krylov pressure of the runs
+  // (hull_pressure.h): hull_surface, without its transom face (panels tagged kTransom) when the
+  // transom flow has a transom: that face runs dry at speed (the flow leaves the transom edge,
+  // atmospheric pressure behind it), so neither the hydrostatic nor the wave pressure acts on
+  // it (the radiation, diffraction and calm water of the transom flow treat it so too). Its
+  // hydrostatic force at rest then stands in the run's static residual, balanced as a constant
+  // (measured on `phf:panels=120` at 25 kn: the residual's surge part moved from -86 N to
+  // -103 kN); in 1.5 m head waves (T 7 s) the pitch RMS changed by 0.1 %, the surge force RMS
+  // rose from 96 to 128 kN (the face's varying immersion no longer balances the shell's).
+  const mesh::PanelMesh& pressure_surface() const { return pressure_surface_; }
   const bem::RadiationImpulseResponse& radiation() const { return radiation_; }
   // f_kj(t_n) times the taper, (steps + 1) x 36 (column 6 k + j), as used by the runs.
   const Eigen::MatrixXd& tapered_response() const { return tapered_f_; }
@@ -92,6 +102,7 @@ class SeakeepingModel {
   SeakeepingModel() = default;
   const bem::InfluenceTables* tables_ = nullptr;
   mesh::PanelMesh hull_surface_;
+  mesh::PanelMesh pressure_surface_;
   mesh::Hydrostatics hydrostatics_;
   bem::RadiationImpulseResponse radiation_;
   std::shared_ptr<const TransomHydrodynamics> transom_;

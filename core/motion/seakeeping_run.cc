@@ -362,7 +362,7 @@ absl::StatusOr<RunResult> RunSeakeeping(const SeakeepingModel& model,
   }
   RunResult out;
   if (nonlinear) {
-    d.pressure = std::make_unique<HullPressureIntegrator>(model.hull_surface(), d.rho, d.g);
+    d.pressure = std::make_unique<HullPressureIntegrator>(model.pressure_surface(), d.rho, d.g);
     if (d.wave) {  // the fast wave sampler (hull_pressure.h): the field's own components
       if (absl::Status s = d.pressure->AttachWave(components, d.wave->options()); !s.ok()) return s;
     }

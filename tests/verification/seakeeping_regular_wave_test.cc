@@ -194,6 +194,12 @@ TEST(SeakeepingRegularWaveTest, RunWithTheTransomFlowMatchesItsRao) {
       SeakeepingModel::Create(*tables, hull->surface, *hs, mo);
   ASSERT_TRUE(model.ok()) << model.status();
   ASSERT_TRUE((*model)->transom_flow());
+  {  // the dry transom face carries no actual-hull pressure (SeakeepingModel::pressure_surface)
+    int face = 0;
+    for (const mesh::Panel& p : (*model)->hull_surface().panels()) face += p.tag == mesh::PanelTag::kTransom;
+    EXPECT_GT(face, 0);
+    EXPECT_EQ((*model)->pressure_surface().panel_count(), (*model)->hull_surface().panel_count() - face);
+  }
   {  // the direct route cannot carry the transom flow: refused, naming the field
     RunSettings s;
     s.duration_s = 1.0;
