@@ -111,4 +111,19 @@ std::string RaoCsv(const v1::Coefficients& c) {
   return s;
 }
 
+std::string DeflectionCsv(const v1::Coefficients& c) {
+  std::string s = Preamble(c, "force on the hull per radian of harmonic hydrofoil deflection (nose up, about its quarter chord)",
+                           "omega_e (encounter) in rad/s; X in N/rad (i = 1-3) and N m/rad (i = 4-6); modes 1, 3, 5 only");
+  absl::StrAppend(&s, "omega_e_rad_s,foil,i,X_re,X_im\n");
+  for (const v1::DeflectionForce& d : c.deflection()) {
+    for (int f = 0; f < d.omega_e_rad_s_size() && f < d.force_size(); ++f) {
+      for (int i = 0; i < 6; ++i) {
+        absl::StrAppend(&s, absl::StrFormat("%.10g,%s,%d,%.10g,%.10g\n", d.omega_e_rad_s(f), d.foil(), i + 1,
+                                            At(d.force(f).re(), i), At(d.force(f).im(), i)));
+      }
+    }
+  }
+  return s;
+}
+
 }  // namespace seaway::client

@@ -18,6 +18,8 @@ namespace seaway::client {
 
 std::string RadiationCsv(const v1::Coefficients& c);
 std::string ExcitationCsv(const v1::Coefficients& c);
+// PREFIX_deflection.csv: omega_e_rad_s,foil,i,X_re,X_im (hulls with hydrofoils).
+std::string DeflectionCsv(const v1::Coefficients& c);
 std::string RaoCsv(const v1::Coefficients& c);  // meaningful only when c.raos() is not empty
 
 }  // namespace seaway::client

@@ -227,6 +227,7 @@ absl::Status RunCoefficientsCommand(const CommandContext& context, const ParsedA
   std::vector<Output> outputs = {{prefix + "_radiation.csv", RadiationCsv(result)},
                                  {prefix + "_excitation.csv", ExcitationCsv(result)}};
   if (result.raos_size() > 0) outputs.push_back({prefix + "_rao.csv", RaoCsv(result)});
+  if (result.deflection_size() > 0) outputs.push_back({prefix + "_deflection.csv", DeflectionCsv(result)});
   for (const Output& o : outputs) {
     if (absl::Status w = WriteFile(o.path, o.text); !w.ok()) return w;
   }

@@ -69,6 +69,9 @@ Commands:
                                (per metre of wave amplitude)
         PREFIX_rao.csv         omega_rad_s,omega_e_rad_s,heading_deg,i,rao_abs,rao_phase_deg
                                (m/m, rad/m; only for hulls registered with --gyradius)
+        PREFIX_deflection.csv  omega_e_rad_s,foil,i,X_re,X_im
+                               (hulls with hydrofoils: the force per radian of harmonic
+                               deflection, nose up about the quarter chord; modes 1, 3, 5)
       --omega  MIN:MAX:N (N values, rad/s, ends included) or a list W1,W2,...
       --heading  degrees, 180 = head seas; repeat the flag or give a comma list
       Each file starts with '#' lines: hull, speed, dt, K, frame, units, phase convention.

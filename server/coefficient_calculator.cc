@@ -2,10 +2,12 @@
 
 #include <optional>
 #include <utility>
+#include <vector>
 
 #include "absl/strings/str_cat.h"
 #include "core/bem/hydrodynamic_coefficients.h"
 #include "core/bem/radiation_impulse.h"
+#include "core/mesh/attitude.h"
 #include "core/motion/seakeeping_model.h"
 #include "core/motion/transom_radiation.h"
 #include "server/coefficient_request.h"
@@ -91,6 +93,37 @@ absl::StatusOr<v1::Coefficients> CoefficientCalculator::Compute(
   if (!coefficients.ok()) return coefficients.status();
   ToProto(*prepared, *hull, out.mutable_tables());
   ToProto(*coefficients, &out);
+  // The hydrofoils' deflection forces (control derivatives) on the radiation grid.
+  if (transom && transom->flow->has_foils()) {
+    const std::vector<appendages::Hydrofoil>& foils = hull->appendages.foils;
+    // FoilsAtAttitude gives one wing per foil on a half hull, two (the fins) on a full one.
+    const int wings_per_foil = hull->surface.symmetry().about_y0 ? 1 : 2;
+    mesh::Attitude attitude;
+    attitude.heave_m = prepared->key.heave_m;
+    attitude.trim_rad = prepared->key.trim_rad;
+    int wing = 0;
+    for (const appendages::Hydrofoil& f : foils) {
+      v1::DeflectionForce* d = out.add_deflection();
+      d->set_foil(f.name);
+      const int wings = f.geometry.y_m > 0.0 ? wings_per_foil : 1;
+      const Eigen::Vector3d pivot = mesh::BodyToEarth(attitude, Eigen::Vector3d(f.geometry.x_m, 0.0, f.geometry.z_m));
+      for (const double w : coefficients->radiation.omega_e_rad_s) {
+        bem::Vector6cd total = bem::Vector6cd::Zero();
+        for (int k = 0; k < wings; ++k) {
+          absl::StatusOr<bem::Vector6cd> one = transom->flow->DeflectionForce(wing + k, pivot, w);
+          if (!one.ok()) return one.status();
+          total += *one;
+        }
+        d->add_omega_e_rad_s(w);
+        v1::Complex6* c = d->add_force();
+        for (int q = 0; q < 6; ++q) {
+          c->add_re(total(q).real());
+          c->add_im(total(q).imag());
+        }
+      }
+      wing += wings;
+    }
+  }
   return out;
 }
 

@@ -8,6 +8,7 @@
 
 #include "absl/strings/str_format.h"
 #include "core/bem/wave_excitation.h"
+#include "core/lifting/foil_deflection.h"
 #include "core/lifting/foil_on_body.h"
 
 namespace seaway::motion {
@@ -123,6 +124,41 @@ absl::StatusOr<std::shared_ptr<const TransomHydrodynamics>> TransomHydrodynamics
   return std::shared_ptr<const TransomHydrodynamics>(std::move(h));
 }
 
+absl::StatusOr<bem::Vector6cd> TransomHydrodynamics::DeflectionForce(int foil, const Eigen::Vector3d& pivot_m,
+                                                                    double omega_e) const {
+  if (foil < 0 || foil >= static_cast<int>(body_.foils.size())) {
+    return absl::InvalidArgumentError(absl::StrFormat(
+        "foil deflection: foil %d is outside [0, %d) (the foils of this problem)", foil, body_.foils.size()));
+  }
+  if (!(omega_e >= 0.0) || !std::isfinite(omega_e) || !pivot_m.allFinite()) {
+    return absl::InvalidArgumentError(absl::StrFormat(
+        "foil deflection: omega_e = %g rad/s: must be finite and >= 0 (and the pivot finite)", omega_e));
+  }
+  const lifting::FoilRange& r = body_.foils[static_cast<std::size_t>(foil)];
+  const lifting::FoilDeflectionCondition c = lifting::MakeFoilDeflectionCondition(
+      body_.surface.body, r.first_panel, r.panels, pivot_m, options_.speed_m_s);
+  const Eigen::VectorXcd none = Eigen::VectorXcd::Zero(static_cast<Eigen::Index>(body_.surface.strips.size()));
+  absl::StatusOr<Eigen::VectorXcd> x =
+      stepper_->SolveHarmonic(lifting::DeflectionConditionAmplitude(c, omega_e), none, omega_e);
+  if (!x.ok()) return x.status();
+  return ForceOfPotential(x->head(body_.surface.body.panel_count()), omega_e);
+}
+
+bem::Vector6cd TransomHydrodynamics::ForceOfPotential(const Eigen::VectorXcd& phi, double omega_e) const {
+  const double rho = options_.water_density_kg_m3, u = options_.speed_m_s;
+  const Eigen::VectorXcd surface_part = weights_.transpose().cast<cd>() * phi;  // int phi n_k dS
+  const Eigen::VectorXcd line_part = line_.transpose().cast<cd>() * phi;
+  bem::Vector6cd out = bem::Vector6cd::Zero();
+  for (const int q : modes_) {
+    // rho int (i w_e phi n_k - m_k phi) dS - rho U L_k; m_5 = U n_3, m_6 = -U n_2.
+    cd f = rho * cd(0.0, omega_e) * surface_part(q) - rho * u * line_part(q);
+    if (q == 4) f -= rho * u * surface_part(2);
+    if (q == 5) f += rho * u * surface_part(1);
+    out(q) = f;
+  }
+  return out;
+}
+
 absl::StatusOr<bem::Vector6cd> TransomHydrodynamics::Diffraction(double omega, double heading_deg) const {
   if (!(omega > 0.0) || !std::isfinite(omega) || !std::isfinite(heading_deg)) {
     return absl::InvalidArgumentError(absl::StrFormat(
@@ -162,9 +198,7 @@ absl::StatusOr<bem::Vector6cd> TransomHydrodynamics::Diffraction(double omega, d
   absl::StatusOr<Eigen::VectorXcd> x = stepper_->SolveHarmonic(sigma, extra, we);
   if (!x.ok()) return x.status();
   const Eigen::VectorXcd phi = x->head(n);
-  bem::Vector6cd out = bem::Vector6cd::Zero();
-  const Eigen::VectorXcd surface_part = weights_.transpose().cast<cd>() * phi;  // int phi n_k dS
-  const Eigen::VectorXcd line_part = line_.transpose().cast<cd>() * phi;
+  bem::Vector6cd out = ForceOfPotential(phi, we);
   const double hull_factor = half ? 2.0 : 1.0;
   cd last_fk[6] = {};
   for (int i = 0; i < n; ++i) {
@@ -185,13 +219,7 @@ absl::StatusOr<bem::Vector6cd> TransomHydrodynamics::Diffraction(double omega, d
     }
     for (int q = 0; q < 6; ++q) face_fk[q] += rho * w.pressure_over_rho * nk(q) * (hull_factor * f.area);
   }
-  for (const int q : modes_) {
-    // rho int (i w_e phi n_k - m_k phi) dS - rho U L_k; m_5 = U n_3, m_6 = -U n_2.
-    cd f = rho * cd(0.0, we) * surface_part(q) - rho * u * line_part(q);
-    if (q == 4) f -= rho * u * surface_part(2);
-    if (q == 5) f += rho * u * surface_part(1);
-    out(q) = f + last_fk[q] + face_fk[q];
-  }
+  for (const int q : modes_) out(q) += last_fk[q] + face_fk[q];
   return out;
 }
 

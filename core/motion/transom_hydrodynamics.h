@@ -83,8 +83,19 @@ class TransomHydrodynamics {
   // system. Const and thread-safe (no mutable state).
   absl::StatusOr<bem::Vector6cd> Diffraction(double omega_rad_s, double heading_deg) const;
 
+  // The force on the hull (N, N m about the reference point; modes() only, others zero) of
+  // foil `foil` (Create's order) deflecting harmonically, per radian of deflection amplitude
+  // (nose up, about `pivot_m`: its quarter chord for a hydrofoil), as the complex amplitude of
+  // exp(i w_e t): the body condition of lifting/foil_deflection.h on the foil's panels, no
+  // closing extra, the force of the disturbance potential as in Diffraction (no incident
+  // part). w_e >= 0 (0: the steady force per radian). InvalidArgument for a foil index out of
+  // range or a non-finite or negative w_e. Const and thread-safe.
+  absl::StatusOr<bem::Vector6cd> DeflectionForce(int foil, const Eigen::Vector3d& pivot_m, double omega_e_rad_s) const;
+
  private:
   TransomHydrodynamics() = default;
+  // The Ogilvie-Tuck force of a disturbance potential (amplitudes per body panel) at w_e.
+  bem::Vector6cd ForceOfPotential(const Eigen::VectorXcd& phi, double omega_e_rad_s) const;
   bem::InfluenceTableOptions options_;
   lifting::TransomLiftingSurface body_;
   bem::MemoryTables sources_, doublets_;

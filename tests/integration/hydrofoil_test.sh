@@ -71,5 +71,12 @@ BF=$(b33 "$WORK/f_radiation.csv"); BB=$(b33 "$WORK/b_radiation.csv")
 echo "B33 at omega_e 1 rad/s: with the foil $BF kg/s, bare $BB kg/s"
 awk -v f="$BF" -v b="$BB" 'BEGIN { exit !(f - b > 1000 && f - b < 3000) }' \
   || fail "the foil's heave damping $BF - $BB kg/s is not 1000-3000 kg/s"
+# The control derivative: the heave force per radian of deflection, quasi-steady about
+# 1/2 rho U^2 S C_L_alpha = 0.5 * 1025 * 2.572^2 * 0.36 * ~4 = 4.9 kN/rad (AR 4).
+[ -s "$WORK/f_deflection.csv" ] || fail "no deflection file"
+[ ! -e "$WORK/b_deflection.csv" ] || fail "a deflection file for the bare hull"
+X3=$(awk -F, '!/^#/ && $1 == 1 && $2 == "tfoil" && $3 == 3 { print $4 }' "$WORK/f_deflection.csv")
+echo "heave force per radian of deflection at omega_e 1 rad/s: $X3 N/rad"
+awk -v x="$X3" 'BEGIN { exit !(x > 2000 && x < 8000) }' || fail "deflection force '$X3' N/rad is not 2-8 kN/rad"
 stop_server
 echo "PASS"

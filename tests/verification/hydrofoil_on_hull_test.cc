@@ -22,6 +22,7 @@
 #include "core/bem/influence_tables.h"
 #include "core/bem/memory_table.h"
 #include "core/bem/radiation_impulse.h"
+#include "core/lifting/foil_deflection.h"
 #include "core/lifting/foil_on_body.h"
 #include "core/lifting/thin_wing_lift.h"
 #include "core/lifting/unsteady_lifting.h"
@@ -71,7 +72,17 @@ bem::InfluenceTableOptions TableOptions() {
 struct Isolated {
   double steady_lift_n = 0.0;
   std::vector<double> a33, b33;
+  // Per radian of harmonic deflection about the quarter chord at DeflectionOmegas(): lift N
+  // and pitch moment N m about the origin (bow down).
+  std::vector<cd> deflection_lift, deflection_moment;
 };
+
+const std::vector<double>& DeflectionOmegas() {
+  static const std::vector<double> w = {0.0, 3.0};
+  return w;
+}
+
+double wing_z_ = 0.0;  // the quarter chord's z of the foil being solved (its deflection pivot)
 
 Isolated SolveIsolated(const lifting::RectangularFoil& wing, const std::vector<double>& omegas) {
   const lifting::LiftingSurface& s = wing.surface;
@@ -117,6 +128,17 @@ Isolated SolveIsolated(const lifting::RectangularFoil& wing, const std::vector<d
     out.a33.push_back(f.real() / (w * w));
     out.b33.push_back(-f.imag() / w);
   }
+  const lifting::FoilDeflectionCondition c = lifting::MakeFoilDeflectionCondition(
+      s.body, 0, n, Eigen::Vector3d(kFoilX, 0.0, wing_z_), Speed());
+  for (const double w : DeflectionOmegas()) {
+    absl::StatusOr<Eigen::VectorXcd> x =
+        stepper->SolveHarmonic(lifting::DeflectionConditionAmplitude(c, w), Eigen::VectorXcd::Zero(m), w);
+    EXPECT_TRUE(x.ok()) << x.status();
+    const lifting::ThinWingLoad load =
+        lifting::HarmonicThinWingLoad(s, pairs, 0, m, x->head(n), x->tail(m), Speed(), w, kRho, 0.0);
+    out.deflection_lift.push_back(load.lift_n);
+    out.deflection_moment.push_back(load.pitch_moment_nm);
+  }
   return out;
 }
 
@@ -124,6 +146,7 @@ struct OnHull {
   double steady_heave_n = 0.0, steady_pitch_nm = 0.0;  // with minus without the foil
   double foil_panels_heave_n = 0.0;                     // the foil's own load (foil_force)
   std::vector<double> a33, b33, b53;                    // with minus without the foil
+  std::vector<bem::Vector6cd> deflection;               // DeflectionForce at DeflectionOmegas()
 };
 
 class HydrofoilOnHullTest : public ::testing::Test {
@@ -159,6 +182,14 @@ class HydrofoilOnHullTest : public ::testing::Test {
     absl::StatusOr<bem::RadiationImpulseResponse> r = ComputeTransomRadiationImpulse(**flow, *source_);
     EXPECT_TRUE(r.ok()) << r.status();
     const bem::RadiationCoefficients c = bem::RadiationCoefficientsFromImpulse(*r, Omegas(), bem::kDefaultTaperFraction);
+    if (!foils.empty()) {
+      for (const double w : DeflectionOmegas()) {
+        absl::StatusOr<bem::Vector6cd> d = (*flow)->DeflectionForce(0, Eigen::Vector3d(kFoilX, 0.0, wing_z_), w);
+        EXPECT_TRUE(d.ok()) << d.status();
+        out.deflection.push_back(*d);
+      }
+      EXPECT_FALSE((*flow)->DeflectionForce(1, Eigen::Vector3d::Zero(), 1.0).ok());  // one foil only
+    }
     for (std::size_t i = 0; i < Omegas().size(); ++i) {
       out.a33.push_back(c.added_mass[i](2, 2));
       out.b33.push_back(c.damping[i](2, 2));
@@ -192,8 +223,9 @@ bem::RadiationImpulseResponse* HydrofoilOnHullTest::source_ = nullptr;
 OnHull HydrofoilOnHullTest::bare_;
 
 TEST_F(HydrofoilOnHullTest, FoilLiftAndDampingApproachTheIsolatedFoilAwayFromTheHull) {
-  std::vector<double> steady_gap, damping_gap;
+  std::vector<double> steady_gap, damping_gap, deflection_gap;
   for (const double z : {-0.3, -0.7}) {
+    wing_z_ = z;
     absl::StatusOr<std::vector<lifting::RectangularFoil>> placed =
         appendages::PlaceHydrofoil(Foil(z), mesh::Attitude{}, wetted_->symmetry().about_y0);
     ASSERT_TRUE(placed.ok()) << placed.status();
@@ -222,6 +254,20 @@ TEST_F(HydrofoilOnHullTest, FoilLiftAndDampingApproachTheIsolatedFoilAwayFromThe
       EXPECT_GT(db33, 0.0);  // a foil damps heave
     }
     damping_gap.push_back(worst);
+    // A deflection that changes in time (lifting/foil_deflection.h): the force on the hull per
+    // radian against the isolated foil's lift and moment.
+    double worst_deflection = 0.0;
+    for (std::size_t i = 0; i < DeflectionOmegas().size(); ++i) {
+      const cd f3 = with.deflection[i](2), f5 = with.deflection[i](4);
+      const cd l = alone.deflection_lift[i], mo = alone.deflection_moment[i];
+      std::printf("  deflection, omega_e %.1f: F3 %.2f %+.2fi N/rad (isolated %.2f %+.2fi, %.1f %%), "
+                  "F5 %.2f %+.2fi N m/rad (isolated %.2f %+.2fi)\n", DeflectionOmegas()[i], f3.real(), f3.imag(),
+                  l.real(), l.imag(), 100.0 * std::abs(f3 - l) / std::abs(l), f5.real(), f5.imag(), mo.real(),
+                  mo.imag());
+      worst_deflection = std::max(worst_deflection, std::abs(f3 - l) / std::abs(l));
+      EXPECT_LT(std::abs(f5 - mo), 0.2 * std::abs(mo) + 0.1 * std::abs(kFoilX * f3)) << "omega_e " << DeflectionOmegas()[i];
+    }
+    deflection_gap.push_back(worst_deflection);
     // The steady lift's moment about the origin, with the same lever.
     EXPECT_NEAR(d_pitch, -kFoilX * d_heave, 0.2 * std::abs(kFoilX * d_heave));
   }
@@ -233,6 +279,10 @@ TEST_F(HydrofoilOnHullTest, FoilLiftAndDampingApproachTheIsolatedFoilAwayFromThe
   EXPECT_LT(steady_gap[1], 0.05);
   EXPECT_LT(damping_gap[1], 0.08);
   EXPECT_LT(damping_gap[1], damping_gap[0]);
+  // The deflection's force: bound 8 % at 5.9 chords, as the damping. Measured: F3 within 0.4 %
+  // (steady) and 1.6 % / 4.2 % (omega_e 3 rad/s, 1.9 / 5.9 chords; the phase differs most);
+  // F5 within 4 % (steady) and 2-10 % (3 rad/s).
+  EXPECT_LT(deflection_gap[1], 0.08);
 }
 
 // Bad foils are refused with the field named, and nothing is appended.
