@@ -261,6 +261,9 @@ absl::StatusOr<v1::RegisterHullResponse> HullRegistry::Register(
     }
     absl::StatusOr<appendages::AppendageSet> set = AppendagesFromProto(request.appendages(), reference);
     if (!set.ok()) return set.status();
+    for (const appendages::Hydrofoil& f : set->foils) {
+      if (absl::Status s = appendages::CheckHydrofoilClearsHull(f, source->surface); !s.ok()) return s;
+    }
     appendage_set = std::move(*set);
   }
 

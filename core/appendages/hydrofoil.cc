@@ -1,5 +1,6 @@
 #include "core/appendages/hydrofoil.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "absl/strings/str_format.h"
@@ -85,6 +86,53 @@ absl::StatusOr<std::vector<lifting::RectangularFoil>> PlaceHydrofoil(const Hydro
     out.push_back(std::move(placed));
   }
   return out;
+}
+
+namespace {
+
+// Whether the vertical ray from p downward crosses triangle (a, b, c) strictly below p. The ray
+// is nudged off vertices and edges by a fixed tiny offset in x and y (relative to `scale`), so
+// that a ray through an edge counts once.
+bool RayDownCrosses(const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                    const Eigen::Vector3d& c, double scale) {
+  const double px = p.x() + 1.234567e-7 * scale, py = p.y() + 7.654321e-8 * scale;
+  const double d = (b.x() - a.x()) * (c.y() - a.y()) - (c.x() - a.x()) * (b.y() - a.y());
+  if (d == 0.0) return false;  // a vertical triangle: the ray runs along it
+  const double u = ((b.x() - px) * (c.y() - py) - (c.x() - px) * (b.y() - py)) / d;
+  const double v = ((c.x() - px) * (a.y() - py) - (a.x() - px) * (c.y() - py)) / d;
+  const double w = 1.0 - u - v;
+  if (u < 0.0 || v < 0.0 || w < 0.0) return false;
+  const double z = u * a.z() + v * b.z() + w * c.z();
+  return z < p.z();
+}
+
+}  // namespace
+
+absl::Status CheckHydrofoilClearsHull(const Hydrofoil& foil, const mesh::PanelMesh& hull_surface) {
+  absl::StatusOr<std::vector<lifting::RectangularFoil>> placed =
+      PlaceHydrofoil(foil, mesh::Attitude{}, /*symmetric_half=*/false);
+  if (!placed.ok()) return placed.status();
+  const mesh::PanelMesh hull = hull_surface.symmetry().about_y0 || hull_surface.symmetry().about_x0
+                                   ? hull_surface.Mirrored()
+                                   : hull_surface;
+  const double scale = std::max(1.0, hull.LengthX());
+  for (const lifting::RectangularFoil& wing : *placed) {
+    for (const Eigen::Vector3d& p : wing.surface.body.vertices()) {
+      int crossings = 0;
+      for (int k = 0; k < hull.panel_count(); ++k) {
+        const mesh::Panel& panel = hull.panels()[static_cast<std::size_t>(k)];
+        const Eigen::Vector3d& a = hull.Corner(k, 0);
+        crossings += RayDownCrosses(p, a, hull.Corner(k, 1), hull.Corner(k, 2), scale);
+        if (!panel.is_triangle()) crossings += RayDownCrosses(p, a, hull.Corner(k, 2), hull.Corner(k, 3), scale);
+      }
+      if (crossings % 2 == 1) {
+        return absl::InvalidArgumentError(absl::StrFormat(
+            "hydrofoil %s: the point (%.4g, %.4g, %.4g) m of its surface lies inside the hull; "
+            "move the foil clear of the hull (x_m, y_m, z_m)", foil.name, p.x(), p.y(), p.z()));
+      }
+    }
+  }
+  return absl::OkStatus();
 }
 
 }  // namespace seaway::appendages

@@ -24,6 +24,7 @@
 #include "absl/status/statusor.h"
 #include "core/lifting/rectangular_foil.h"
 #include "core/mesh/attitude.h"
+#include "core/mesh/panel_mesh.h"
 
 namespace seaway::appendages {
 
@@ -55,5 +56,13 @@ absl::Status ValidateHydrofoil(const char* owner, const HydrofoilGeometry& foil)
 absl::StatusOr<std::vector<lifting::RectangularFoil>> PlaceHydrofoil(const Hydrofoil& foil,
                                                                     const mesh::Attitude& attitude,
                                                                     bool symmetric_half);
+
+// InvalidArgument naming the foil and the point when a vertex of the foil, placed at attitude
+// zero (PlaceHydrofoil), lies inside the hull: a vertical ray from it downward crosses
+// hull_surface (the whole hull in the body frame, a y-symmetric half mirrored first; open at the
+// deck allowed, closed below the waterline) an odd number of times. A foil that cuts the hull
+// would otherwise give a silently wrong solution (panels inside the body). Not checked: the
+// gap between a foil outside the hull and the hull.
+absl::Status CheckHydrofoilClearsHull(const Hydrofoil& foil, const mesh::PanelMesh& hull_surface);
 
 }  // namespace seaway::appendages

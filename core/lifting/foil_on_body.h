@@ -15,7 +15,8 @@
 // Symmetry: on a y-symmetric half body the foil must lie in y >= 0: a centreline foil as its
 // half (half_span, flagged about_y0, its root on y = 0), or one fin of a symmetric pair (the
 // mirror fin is implied). On a full body the foil must carry no symmetry flag.
-// Not checked: that the foil does not cut the hull (the caller keeps it clear).
+// Not checked here: that the foil does not cut the hull (appendages/hydrofoil.h
+// CheckHydrofoilClearsHull, at the hull's registration).
 
 #include "absl/status/status.h"
 #include "core/lifting/rectangular_foil.h"

@@ -54,6 +54,10 @@ printf 'f hydrofoil span_m=1.2 chord_m=0.3 x_m=-1.2 z_m=-0.8 y_m=0.4\n' >"$WORK/
 expect_error INVALID_ARGUMENT "hydrofoil f: y_m = 0.4 must be 0 (a centreline foil) or in (span_m / 2, 100" \
   hull add bad "${HULL[@]}" --appendage "$WORK/bad4.txt"
 
+printf 'f hydrofoil span_m=0.2 chord_m=0.2 x_m=0 z_m=-0.1\n' >"$WORK/bad5.txt"
+expect_error INVALID_ARGUMENT "hydrofoil f: the point .* of its surface lies inside the hull" \
+  hull add bad "${HULL[@]}" --appendage "$WORK/bad5.txt"
+
 # Calm water: the foil's lift and moment at the running attitude.
 cw=$(sw calm-water "$FOIL" --speed-kn 5) || fail "calm water: $cw"
 echo "$cw" | grep -q "^appendages at the running attitude" || fail "no appendage table: $cw"

@@ -307,6 +307,16 @@ TEST_F(HydrofoilOnHullTest, BadFoilsAreRefused) {
   EXPECT_NE(s.message().find("y = "), std::string::npos) << s;
   EXPECT_EQ(body->surface.body.panel_count(), panels);
   EXPECT_TRUE(body->foils.empty());
+  // A foil inside the hull (draught 0.1125 m, beam 0.18 m at midship) is refused; the test's
+  // foils below it are not.
+  appendages::Hydrofoil inside = Foil(-0.06);
+  inside.geometry.x_m = 0.0;
+  inside.geometry.span_m = 0.1;
+  const absl::Status cut = appendages::CheckHydrofoilClearsHull(inside, *wetted_);
+  EXPECT_EQ(cut.code(), absl::StatusCode::kInvalidArgument) << cut;
+  EXPECT_NE(cut.message().find("lies inside the hull"), std::string::npos) << cut;
+  EXPECT_TRUE(appendages::CheckHydrofoilClearsHull(Foil(-0.3), *wetted_).ok());
+  EXPECT_TRUE(appendages::CheckHydrofoilClearsHull(Foil(-0.7), *wetted_).ok());
 }
 
 }  // namespace
