@@ -10,12 +10,15 @@
 // i w times its own steady lift under d phi/dn = n_z (w = 0, same wing): the ratio R(k), 1 at
 // k = 0 on every wing. A finite wing is 3D, so R tends to Theodorsen's value as the aspect
 // ratio grows; the test follows R over AR 24, 48, 100 and extrapolates linearly in 1/AR.
-// Unbounded fluid (no free surface: the deep-submergence limit), NACA 0002 sections.
+// Unbounded fluid (no free surface: the deep-submergence limit), NACA 0002 sections. The same
+// for a wing pitching about its quarter chord (a deflection that changes in time).
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <complex>
 #include <cstdio>
+#include <functional>
+#include <vector>
 
 #include "core/lifting/foil_deflection.h"
 #include "core/lifting/rectangular_foil.h"
@@ -74,7 +77,13 @@ Eigen::VectorXcd HeaveNormals(const LiftingSurface& s) {
   return n;
 }
 
-TEST(TheodorsenHeavingWingTest, HeavingWingLiftTendsToTheodorsenAsTheSpanGrows) {
+// The solver's R(k) = L(w) / L(0) for the body condition `condition(surface, w)` (amplitude per
+// unit input) on wings of AR 24, 48 and 100, extrapolated linearly in 1/AR, against the 2D
+// reference(k): each longer wing closer to it, the limit within 4 % in amplitude and 2 deg in
+// phase (the tolerances and their measured causes are stated at the two tests below).
+void ExpectRatioTendsToTheodorsen(
+    const char* motion, const std::function<Eigen::VectorXcd(const LiftingSurface&, double)>& condition,
+    const std::function<cd(double)>& reference) {
   const double u = 1.0, chord = 1.0, rho = 1000.0;
   const double dt = 0.05;  // U dt / c = 0.05: w dt = 0.1 at k = 1
   const int rows = 1200;   // a wake of 60 chords: R moved < 0.1 % when doubled (measured, AR 64)
@@ -92,44 +101,49 @@ TEST(TheodorsenHeavingWingTest, HeavingWingLiftTendsToTheodorsenAsTheSpanGrows) 
     auto stepper = UnsteadyLiftingStepper::Create(s, o);
     ASSERT_TRUE(stepper.ok()) << stepper.status();
     const int n = s.body.panel_count(), m = static_cast<int>(s.strips.size());
-    const Eigen::VectorXcd nz = HeaveNormals(s), none = Eigen::VectorXcd::Zero(m);
-    auto lift = [&](const Eigen::VectorXcd& sigma, double omega) {
-      auto x = stepper->SolveHarmonic(sigma, none, omega);
+    const Eigen::VectorXcd none = Eigen::VectorXcd::Zero(m);
+    auto lift = [&](double omega) {
+      auto x = stepper->SolveHarmonic(condition(s, omega), none, omega);
       EXPECT_TRUE(x.ok()) << x.status();
       return HarmonicThinWingLift(s, wing.pairs, x->head(n), x->tail(m), u, omega, rho);
     };
-    const cd steady = lift(nz, 0.0);  // per unit upward body velocity: negative
-    std::printf("AR %5.1f, %d panels, %d strips: steady lift slope %.4f /rad\n", aspect_ratios[a], n, m,
-                -steady.real() / (0.5 * rho * u * wing.foil.planform_area_m2));
+    const cd steady = lift(0.0);
+    std::printf("AR %5.1f %s, %d panels, %d strips: steady lift %.4f per unit input (rho U S / 2 = %.1f)\n",
+                aspect_ratios[a], motion, n, m, steady.real(), 0.5 * rho * u * wing.foil.planform_area_m2);
     for (const double k : ks) {
-      const double omega = 2.0 * k * u / chord;
-      const cd r = lift(cd(0.0, omega) * nz, omega) / (cd(0.0, omega) * steady);
+      const cd r = lift(2.0 * k * u / chord) / steady;
       ratio[a].push_back(r);
-      const cd t = Theodorsen(k) + cd(0.0, 0.5 * k);
+      const cd t = reference(k);
       std::printf("  k %.2f  R = %.4f %+.4fi  (2D: %.4f %+.4fi)  |R - 2D| / |2D| = %.2f %%\n", k, r.real(),
                   r.imag(), t.real(), t.imag(), 100.0 * std::abs(r - t) / std::abs(t));
     }
   }
   const double x1 = 1.0 / aspect_ratios[1], x2 = 1.0 / aspect_ratios[2];
   for (std::size_t i = 0; i < ks.size(); ++i) {
-    const cd t = Theodorsen(ks[i]) + cd(0.0, 0.5 * ks[i]);
-    // Each longer wing is closer to the 2D value.
+    const cd t = reference(ks[i]);
     for (std::size_t a = 1; a < aspect_ratios.size(); ++a) {
-      EXPECT_LT(std::abs(ratio[a][i] - t), std::abs(ratio[a - 1][i] - t)) << "k = " << ks[i];
+      EXPECT_LT(std::abs(ratio[a][i] - t), std::abs(ratio[a - 1][i] - t)) << motion << ", k = " << ks[i];
     }
     const cd limit = ratio[2][i] - (ratio[1][i] - ratio[2][i]) * x2 / (x1 - x2);
     const double amplitude = std::abs(limit) / std::abs(t) - 1.0;
     const double phase_deg = std::arg(limit / t) * 180.0 / M_PI;
-    std::printf("k %.2f: AR -> infinity (linear in 1/AR from AR 48, 100): %.4f %+.4fi, amplitude %+.2f %%, "
-                "phase %+.2f deg against Theodorsen\n", ks[i], limit.real(), limit.imag(), 100.0 * amplitude,
-                phase_deg);
-    // Tolerances: measured +1.8..+3.0 % in amplitude and under 0.6 deg in phase. The amplitude
-    // excess is the scheme's (it grew by 1-2 % when the chordwise panels went from 16 to 24 or dt
-    // halved, AR 64) plus the extrapolation's (the 1/AR slope of R still grows between AR 48 and
-    // 100, so the linear limit stops short of the 2D value). Bounds: 4 % and 2 deg.
-    EXPECT_LT(std::abs(amplitude), 0.04) << "k = " << ks[i];
-    EXPECT_LT(std::abs(phase_deg), 2.0) << "k = " << ks[i];
+    std::printf("k %.2f %s: AR -> infinity (linear in 1/AR from AR 48, 100): %.4f %+.4fi, amplitude %+.2f %%, "
+                "phase %+.2f deg against Theodorsen\n", ks[i], motion, limit.real(), limit.imag(),
+                100.0 * amplitude, phase_deg);
+    EXPECT_LT(std::abs(amplitude), 0.04) << motion << ", k = " << ks[i];
+    EXPECT_LT(std::abs(phase_deg), 2.0) << motion << ", k = " << ks[i];
   }
+}
+
+// Heave, per unit upward velocity h' (d phi/dn = n_z): R(k) -> C(k) + i k / 2.
+// Tolerances: measured +1.6..+2.9 % in amplitude and under 0.6 deg in phase. The amplitude
+// excess is the scheme's (it grew by 1-2 % when the chordwise panels went from 16 to 24 or dt
+// halved, AR 64) plus the extrapolation's (the 1/AR slope of R still grows between AR 48 and
+// 100, so the linear limit stops short of the 2D value). Bounds: 4 % and 2 deg.
+TEST(TheodorsenHeavingWingTest, HeavingWingLiftTendsToTheodorsenAsTheSpanGrows) {
+  ExpectRatioTendsToTheodorsen(
+      "heaving", [](const LiftingSurface& s, double) { return HeaveNormals(s); },
+      [](double k) { return Theodorsen(k) + cd(0.0, 0.5 * k); });
 }
 
 // A wing pitching about its quarter chord (a deflection that changes in time,
@@ -139,60 +153,18 @@ TEST(TheodorsenHeavingWingTest, HeavingWingLiftTendsToTheodorsenAsTheSpanGrows) 
 // at the quarter chord (a = -1/2), divided by the quasi-steady 2 pi rho U^2 b alpha:
 //   R(k) = C(k) (1 + i k) + i k / 2 - k^2 / 4.
 // The solver's R: its lift under the body condition of a unit harmonic deflection divided by its
-// own steady lift (w = 0) per radian; the same wings, extrapolation and bounds as the heaving
-// case above. Measured: amplitude +1.5, +1.9, +1.5, -0.2 % and phase +0.2, 0.0, -0.8, -0.8 deg
-// at k = 0.1, 0.2, 0.5, 1.
+// own steady lift per radian. Measured: amplitude +1.5, +1.9, +1.5, -0.2 % and phase +0.2, 0.0,
+// -0.8, -0.8 deg at k = 0.1, 0.2, 0.5, 1; the bounds of the heaving case.
 TEST(TheodorsenHeavingWingTest, PitchingWingLiftTendsToTheodorsenAsTheSpanGrows) {
-  const double u = 1.0, chord = 1.0, rho = 1000.0;
-  const std::vector<double> ks = {0.1, 0.2, 0.5, 1.0};
-  const std::vector<double> aspect_ratios = {24.0, 48.0, 100.0};
-  std::vector<std::vector<cd>> ratio(aspect_ratios.size());
-  for (std::size_t a = 0; a < aspect_ratios.size(); ++a) {
-    const Wing wing = MakeWing(aspect_ratios[a]);
-    const LiftingSurface& s = wing.foil.surface;
-    UnsteadyLiftingOptions o;
-    o.speed_m_s = u;
-    o.time_step_s = 0.05;
-    o.wake_rows = 1200;
-    o.image = bem::FreeSurfaceImage::kNone;
-    auto stepper = UnsteadyLiftingStepper::Create(s, o);
-    ASSERT_TRUE(stepper.ok()) << stepper.status();
-    const int n = s.body.panel_count(), m = static_cast<int>(s.strips.size());
-    // The quarter chord of MakeRectangularFoil is on the y axis at z = -submergence.
-    const FoilDeflectionCondition c =
-        MakeFoilDeflectionCondition(s.body, 0, n, Eigen::Vector3d(0.0, 0.0, -100.0), u);
-    const Eigen::VectorXcd none = Eigen::VectorXcd::Zero(m);
-    auto lift = [&](double omega) {
-      auto x = stepper->SolveHarmonic(DeflectionConditionAmplitude(c, omega), none, omega);
-      EXPECT_TRUE(x.ok()) << x.status();
-      return HarmonicThinWingLift(s, wing.pairs, x->head(n), x->tail(m), u, omega, rho);
-    };
-    const cd steady = lift(0.0);
-    std::printf("AR %5.1f pitching about the quarter chord: steady lift slope %.4f /rad\n", aspect_ratios[a],
-                steady.real() / (0.5 * rho * u * u * wing.foil.planform_area_m2));
-    for (const double k : ks) {
-      const double omega = 2.0 * k * u / chord;
-      const cd r = lift(omega) / steady;
-      ratio[a].push_back(r);
-      const cd t = Theodorsen(k) * cd(1.0, k) + cd(-0.25 * k * k, 0.5 * k);
-      std::printf("  k %.2f  R = %.4f %+.4fi  (2D: %.4f %+.4fi)  |R - 2D| / |2D| = %.2f %%\n", k, r.real(),
-                  r.imag(), t.real(), t.imag(), 100.0 * std::abs(r - t) / std::abs(t));
-    }
-  }
-  const double x1 = 1.0 / aspect_ratios[1], x2 = 1.0 / aspect_ratios[2];
-  for (std::size_t i = 0; i < ks.size(); ++i) {
-    const cd t = Theodorsen(ks[i]) * cd(1.0, ks[i]) + cd(-0.25 * ks[i] * ks[i], 0.5 * ks[i]);
-    for (std::size_t a = 1; a < aspect_ratios.size(); ++a) {
-      EXPECT_LT(std::abs(ratio[a][i] - t), std::abs(ratio[a - 1][i] - t)) << "k = " << ks[i];
-    }
-    const cd limit = ratio[2][i] - (ratio[1][i] - ratio[2][i]) * x2 / (x1 - x2);
-    const double amplitude = std::abs(limit) / std::abs(t) - 1.0;
-    const double phase_deg = std::arg(limit / t) * 180.0 / M_PI;
-    std::printf("k %.2f pitching: AR -> infinity %.4f %+.4fi, amplitude %+.2f %%, phase %+.2f deg against Theodorsen\n",
-                ks[i], limit.real(), limit.imag(), 100.0 * amplitude, phase_deg);
-    EXPECT_LT(std::abs(amplitude), 0.04) << "k = " << ks[i];
-    EXPECT_LT(std::abs(phase_deg), 2.0) << "k = " << ks[i];
-  }
+  ExpectRatioTendsToTheodorsen(
+      "pitching about the quarter chord",
+      [](const LiftingSurface& s, double omega) {
+        // The quarter chord of MakeRectangularFoil is on the y axis at z = -submergence.
+        const FoilDeflectionCondition c =
+            MakeFoilDeflectionCondition(s.body, 0, s.body.panel_count(), Eigen::Vector3d(0.0, 0.0, -100.0), 1.0);
+        return DeflectionConditionAmplitude(c, omega);
+      },
+      [](double k) { return Theodorsen(k) * cd(1.0, k) + cd(-0.25 * k * k, 0.5 * k); });
 }
 
 // The harmonic solution is the periodic state of the time march itself: the march under
