@@ -113,6 +113,9 @@ absl::Status ParseAppendageText(const std::string& file_name, const std::string&
                {"y_m", &ym}, {"setting_deg", &setting}, {"thickness_ratio", &thickness}}) {
         if (absl::Status s = optional_number(key, v); !s.ok()) return s;
       }
+      if (values.count("thickness_ratio") && !(thickness > 0.0)) {
+        return error(absl::StrFormat("thickness_ratio = %g: must be > 0 (allowed [0.02, 0.3])", thickness));
+      }
       if (absl::Status s = count("chordwise_panels", &chordwise); !s.ok()) return s;
       if (absl::Status s = count("spanwise_panels", &spanwise); !s.ok()) return s;
       h->set_span_m(span);

@@ -54,11 +54,13 @@ std::string FormatHullDetails(const v1::Hull& hull) {
       const double t = h.thickness_ratio() == 0.0 ? 0.12 : h.thickness_ratio();
       Row(out, absl::StrFormat("hydrofoil %s", a.name()),
           absl::StrFormat("%s span %.4g m, chord %.4g m, NACA 00%02.0f, quarter chord at x = %.4f m, "
-                          "z = %.4f m%s, set %.4g deg nose up (panelled, solved with the hull)",
+                          "z = %.4f m%s, set %.4g deg nose up (panelled, %d x %d panels per side and "
+                          "half span, solved with the hull)",
                           h.y_m() > 0.0 ? "two fins of" : "one foil of", h.span_m(), h.chord_m(), 100.0 * t,
                           h.x_m(), h.z_m(),
                           h.y_m() > 0.0 ? absl::StrFormat(", y = +-%.4f m", h.y_m()) : std::string(),
-                          h.setting_deg()));
+                          h.setting_deg(), h.chordwise_panels() == 0 ? 8 : h.chordwise_panels(),
+                          h.spanwise_panels() == 0 ? 6 : h.spanwise_panels()));
     } else {
       const v1::Interceptor& b = a.interceptor();
       Row(out, absl::StrFormat("interceptor %s", a.name()),
@@ -166,7 +168,9 @@ void WriteHullJson(const v1::Hull& hull, JsonWriter& json) {
           .Key("x_m").Number(h.x_m())
           .Key("y_m").Number(h.y_m())
           .Key("z_m").Number(h.z_m())
-          .Key("setting_deg").Number(h.setting_deg());
+          .Key("setting_deg").Number(h.setting_deg())
+          .Key("chordwise_panels").Integer(h.chordwise_panels() == 0 ? 8 : h.chordwise_panels())
+          .Key("spanwise_panels").Integer(h.spanwise_panels() == 0 ? 6 : h.spanwise_panels());
     } else {
       json.Key("kind").String("interceptor")
           .Key("height_m").Number(a.interceptor().height_m())

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "absl/strings/str_cat.h"
+#include "core/bem/cancel_flag.h"
 #include "core/bem/hydrodynamic_coefficients.h"
 #include "core/bem/radiation_impulse.h"
 #include "core/mesh/attitude.h"
@@ -108,6 +109,7 @@ absl::StatusOr<v1::Coefficients> CoefficientCalculator::Compute(
       const int wings = f.geometry.y_m > 0.0 ? wings_per_foil : 1;
       const Eigen::Vector3d pivot = mesh::BodyToEarth(attitude, Eigen::Vector3d(f.geometry.x_m, 0.0, f.geometry.z_m));
       for (const double w : coefficients->radiation.omega_e_rad_s) {
+        if (bem::IsCancelled(cancel)) return absl::CancelledError("coefficients: cancelled in the hydrofoil deflection forces");
         bem::Vector6cd total = bem::Vector6cd::Zero();
         for (int k = 0; k < wings; ++k) {
           absl::StatusOr<bem::Vector6cd> one = transom->flow->DeflectionForce(wing + k, pivot, w);

@@ -17,6 +17,7 @@
 #include "core/mesh/mesh_quality.h"
 #include "core/mesh/parametric/builtin_hull.h"
 #include "core/mesh/particulars.h"
+#include "core/mesh/transom_detection.h"
 #include "server/appendage_conversions.h"
 #include "server/hull_conversions.h"
 #include "server/hull_transom.h"
@@ -252,7 +253,9 @@ absl::StatusOr<v1::RegisterHullResponse> HullRegistry::Register(
   appendages::AppendageSet appendage_set;
   if (!request.appendages().empty()) {
     bool transom_items = false;
-    for (const v1::Appendage& a : request.appendages()) transom_items = transom_items || !a.has_hydrofoil();
+    for (const v1::Appendage& a : request.appendages()) {
+      transom_items = transom_items || a.has_trim_flap() || a.has_interceptor();
+    }
     appendages::TransomReference reference;
     if (transom_items) {
       absl::StatusOr<appendages::TransomReference> mount = appendages::TransomMountOf(*wetted);
@@ -261,8 +264,18 @@ absl::StatusOr<v1::RegisterHullResponse> HullRegistry::Register(
     }
     absl::StatusOr<appendages::AppendageSet> set = AppendagesFromProto(request.appendages(), reference);
     if (!set.ok()) return set.status();
+    // Foils must clear the hull and, with the transom model, the dry hollow behind the transom.
+    std::optional<appendages::TransomReference> hollow;
+    if (!set->foils.empty() && mesh::DescribeTransom(*wetted).has_transom() &&
+        !TransomModelOff(*wetted, request.transom_model())) {
+      absl::StatusOr<appendages::TransomReference> mount = appendages::TransomMountOf(*wetted);
+      if (mount.ok()) hollow = *mount;
+    }
     for (const appendages::Hydrofoil& f : set->foils) {
       if (absl::Status s = appendages::CheckHydrofoilClearsHull(f, source->surface); !s.ok()) return s;
+      if (hollow) {
+        if (absl::Status s = appendages::CheckHydrofoilClearsTransomHollow(f, *hollow); !s.ok()) return s;
+      }
     }
     appendage_set = std::move(*set);
   }

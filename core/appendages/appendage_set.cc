@@ -32,6 +32,13 @@ absl::Status AppendageSet::Validate() const {
     const std::string owner = absl::StrFormat("hydrofoil %s", f.name);
     if (absl::Status s = ValidateHydrofoil(owner.c_str(), f.geometry); !s.ok()) return s;
   }
+  int foil_panels = 0;
+  for (const Hydrofoil& f : foils) foil_panels += HydrofoilPanelCount(f.geometry);
+  if (foil_panels > kMaxHydrofoilPanels) {
+    return absl::InvalidArgumentError(absl::StrFormat(
+        "hydrofoils: %d panels in all (full hull), at most %d allowed (fewer chordwise_panels or "
+        "spanwise_panels)", foil_panels, kMaxHydrofoilPanels));
+  }
   if (items.empty()) return absl::OkStatus();
   if (!(transom.beam_m > 0.0) || !std::isfinite(transom.beam_m) || !std::isfinite(transom.x_m) ||
       !std::isfinite(transom.z_m)) {
@@ -54,6 +61,24 @@ absl::Status AppendageSet::Validate() const {
                          ? ValidateTrimFlap(owner.c_str(), a.flap, transom.beam_m)
                          : ValidateInterceptor(owner.c_str(), a.interceptor, transom.beam_m);
     if (!s.ok()) return s;
+  }
+  return absl::OkStatus();
+}
+
+absl::Status CheckHydrofoilClearsTransomHollow(const Hydrofoil& foil, const TransomReference& transom) {
+  absl::StatusOr<std::vector<lifting::RectangularFoil>> placed =
+      PlaceHydrofoil(foil, mesh::Attitude{}, /*symmetric_half=*/false);
+  if (!placed.ok()) return placed.status();
+  for (const lifting::RectangularFoil& wing : *placed) {
+    for (const Eigen::Vector3d& p : wing.surface.body.vertices()) {
+      if (p.x() < transom.x_m && std::abs(p.y()) < 0.5 * transom.beam_m && p.z() > transom.z_m) {
+        return absl::InvalidArgumentError(absl::StrFormat(
+            "hydrofoil %s: the point (%.4g, %.4g, %.4g) m lies behind the transom and above its "
+            "edge (x < %.4g m, z > %.4g m), in the dry hollow of the transom model; place the foil "
+            "below the edge or ahead of the transom, or register the hull with --transom-model off",
+            foil.name, p.x(), p.y(), p.z(), transom.x_m, transom.z_m));
+      }
+    }
   }
   return absl::OkStatus();
 }

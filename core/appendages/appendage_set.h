@@ -88,6 +88,13 @@ std::vector<AppendageLoad> AppendageLoads(const AppendageSet& set, const Appenda
                                           const mesh::Attitude& attitude,
                                           const std::vector<double>& extra_deflection_deg = {});
 
+// With the transom model (a dry transom), the region behind the transom and above its edge, within
+// its beam, is the dry hollow the flow leaves (lifting/transom_lifting_surface.h): a foil there
+// would be solved as if wetted. InvalidArgument naming the foil and the point when a vertex of
+// `foil` (placed at attitude zero) has x < transom.x_m, |y| < transom.beam_m / 2 and
+// z > transom.z_m. Not checked: that the foil's wake, swept aft, clears the hull.
+absl::Status CheckHydrofoilClearsTransomHollow(const Hydrofoil& foil, const TransomReference& transom);
+
 // Sum of the loads: (surge N, heave N, pitch N m).
 Eigen::Vector3d TotalAppendageLoad(const std::vector<AppendageLoad>& loads);
 

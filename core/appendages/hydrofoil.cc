@@ -46,12 +46,23 @@ absl::Status ValidateHydrofoil(const char* owner, const HydrofoilGeometry& f) {
   return absl::OkStatus();
 }
 
+int HydrofoilPanelCount(const HydrofoilGeometry& g) {
+  // Upper and lower sides of n_c x 2 n_s panels plus two tip caps of n_c, per wing.
+  const int wing = 2 * g.chordwise_panels * 2 * g.spanwise_panels + 2 * g.chordwise_panels;
+  return g.y_m > 0.0 ? 2 * wing : wing;
+}
+
 absl::StatusOr<std::vector<lifting::RectangularFoil>> PlaceHydrofoil(const Hydrofoil& foil,
                                                                     const mesh::Attitude& attitude,
                                                                     bool symmetric_half) {
   const std::string owner = absl::StrFormat("hydrofoil %s", foil.name);
   const HydrofoilGeometry& g = foil.geometry;
   if (absl::Status s = ValidateHydrofoil(owner.c_str(), g); !s.ok()) return s;
+  if (symmetric_half && attitude.heel_rad != 0.0) {
+    return absl::InvalidArgumentError(absl::StrFormat(
+        "%s: heel %g rad on a y-symmetric half hull (a heeled foil has no mirror image)", owner,
+        attitude.heel_rad));
+  }
   lifting::RectangularFoilOptions o;
   o.chord_m = g.chord_m;
   o.aspect_ratio = g.span_m / g.chord_m;
@@ -82,6 +93,14 @@ absl::StatusOr<std::vector<lifting::RectangularFoil>> PlaceHydrofoil(const Hydro
     placed.surface.body = wing->surface.body.Transformed(rotation, translation, wing->surface.body.symmetry());
     for (lifting::TrailingEdgeStrip& s : placed.surface.strips) {
       for (Eigen::Vector3d& e : s.edge) e = rotation * e + translation;
+    }
+    for (const Eigen::Vector3d& v : placed.surface.body.vertices()) {
+      if (v.z() > 0.0) {
+        return absl::InvalidArgumentError(absl::StrFormat(
+            "%s: at heave %.4g m, trim %.4g deg its surface reaches z = %.4g m above the calm "
+            "waterplane (foils must stay submerged; place it deeper, z_m)", owner, attitude.heave_m,
+            attitude.trim_rad * 180.0 / 3.14159265358979323846, v.z()));
+      }
     }
     out.push_back(std::move(placed));
   }

@@ -14,7 +14,9 @@
 // pitched nose UP by setting_deg about it (its angle of attack at zero trim). y_m = 0: one
 // foil across the centreline, span span_m; y_m > 0: a symmetric pair of fins centred at
 // y = +-y_m, each of span span_m (they must not reach y = 0).
-// Deflection: fixed (setting_deg); a deflection that changes in time is not modelled.
+// Deflection: fixed (setting_deg) in calm water and runs; a harmonic deflection about the
+// quarter chord gives the force on the hull per radian (lifting/foil_deflection.h,
+// TransomHydrodynamics::DeflectionForce); runs do not drive a deflection.
 // The foil's viscous drag and its strut are not modelled.
 
 #include <string>
@@ -40,6 +42,12 @@ struct HydrofoilGeometry {
   int spanwise_panels = 6;        // per half span (centreline foil) or per half fin, [2, 40]
 };
 
+// Panels of the foil on the full hull (both halves, both fins), the count the tables pay for.
+int HydrofoilPanelCount(const HydrofoilGeometry& foil);
+// At most this many foil panels on a hull (all foils, full hull): the dense tables grow as the
+// square of the body's panels.
+inline constexpr int kMaxHydrofoilPanels = 4000;
+
 struct Hydrofoil {
   std::string name;  // [A-Za-z0-9_]{1,32} (checked with the other appendages)
   HydrofoilGeometry geometry;
@@ -51,8 +59,9 @@ absl::Status ValidateHydrofoil(const char* owner, const HydrofoilGeometry& foil)
 // The panelled foil(s) at `attitude` (p_earth = BodyToEarth(attitude, p_body): the frame of a
 // wetted mesh clipped at that attitude), for a body mesh that is a y-symmetric half
 // (`symmetric_half`) or full: a centreline foil gives one wing (its half on a half body); a fin
-// pair gives its port fin on a half body and both fins on a full body. Errors: invalid
-// geometry (as ValidateHydrofoil); the mesher's.
+// pair gives its port fin on a half body and both fins on a full body. Errors (InvalidArgument,
+// naming the foil): invalid geometry (as ValidateHydrofoil); a heel with symmetric_half; a
+// vertex above z = 0 at the attitude; the mesher's.
 absl::StatusOr<std::vector<lifting::RectangularFoil>> PlaceHydrofoil(const Hydrofoil& foil,
                                                                     const mesh::Attitude& attitude,
                                                                     bool symmetric_half);

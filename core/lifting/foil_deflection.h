@@ -4,9 +4,9 @@
 // y) through `pivot`, the rest of the body fixed. With r = c - pivot (c the panel centroid) and
 // the stream -U x of the body-linear problem (lifting_surface.h), on the foil's panels
 //   d phi/dn = delta' n_delta + delta m_delta,   n_delta = r_x n_z - r_z n_x,   m_delta = -U n_z
-// (n_delta: the normal velocity of the turning panel per unit rate; m_delta: the stream's
-// normal component on the turned panel, -U n'_x with n' = n + delta (-e_y x n)); zero on every
-// other panel. The same form as a rigid body's pitch (mode 5, nose DOWN positive, m_5 = U n_3)
+// (n_delta: the normal velocity of the turning panel per unit rate; delta m_delta: the first-order
+// change of the body condition U n'_x when the normal turns, n' = n + delta (-e_y x n), so that
+// U n'_x = U n_x - U delta n_z); zero on every other panel. The same form as a rigid body's pitch (mode 5, nose DOWN positive, m_5 = U n_3)
 // restricted to the foil, with the sign of the rotation reversed.
 //
 // For a harmonic deflection delta = Re{D exp(i w t)} the body condition's amplitude is

@@ -299,8 +299,8 @@ absl::StatusOr<RunResult> RunSeakeeping(const SeakeepingModel& model,
     if (settings.route == DisturbanceRoute::kDirect) {
       return absl::InvalidArgumentError(
           "route: the direct disturbance route does not carry the source-doublet flow of this "
-          "model (transom model on, or hydrofoils); use the response route or switch the hull's "
-          "transom model off");
+          "model (transom model on, or hydrofoils); use the response route (or, on a hull without "
+          "hydrofoils, switch its transom model off)");
     }
     d.line_damping = model.radiation().line_damping_inf;
     for (int k = 0; k < 6; ++k) {

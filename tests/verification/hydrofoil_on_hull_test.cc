@@ -16,6 +16,7 @@
 #include <memory>
 #include <vector>
 
+#include "core/appendages/appendage_set.h"
 #include "core/appendages/hydrofoil.h"
 #include "core/bem/doublet_memory_table.h"
 #include "core/bem/hydrodynamic_coefficients.h"
@@ -285,12 +286,27 @@ TEST_F(HydrofoilOnHullTest, FoilLiftAndDampingApproachTheIsolatedFoilAwayFromThe
   EXPECT_LT(deflection_gap[1], 0.08);
 }
 
-// Bad foils are refused with the field named, and nothing is appended.
-TEST_F(HydrofoilOnHullTest, BadFoilsAreRefused) {
+// Bad foils are refused with the field named, and nothing is appended (no tables needed).
+TEST(HydrofoilPlacementTest, BadFoilsAreRefused) {
+  absl::StatusOr<mesh::BuiltinHull> hull = mesh::MakeBuiltinHull(test_support::kClassicWigley100);
+  ASSERT_TRUE(hull.ok()) << hull.status();
+  absl::StatusOr<mesh::PanelMesh> wetted_mesh = mesh::ClipAtWaterplane(hull->surface, mesh::Attitude{});
+  ASSERT_TRUE(wetted_mesh.ok()) << wetted_mesh.status();
+  const mesh::PanelMesh* const wetted_ = &*wetted_mesh;
   appendages::Hydrofoil f = Foil(-0.02);
   absl::StatusOr<std::vector<lifting::RectangularFoil>> placed = appendages::PlaceHydrofoil(f, {}, true);
   ASSERT_FALSE(placed.ok());
   EXPECT_NE(placed.status().message().find("z_m"), std::string::npos) << placed.status();
+  mesh::Attitude heeled;
+  heeled.heel_rad = 0.01;  // a half foil has no mirror image when heeled
+  placed = appendages::PlaceHydrofoil(Foil(-0.3), heeled, true);
+  ASSERT_FALSE(placed.ok());
+  EXPECT_NE(placed.status().message().find("heel"), std::string::npos) << placed.status();
+  mesh::Attitude raised;
+  raised.heave_m = 0.3;  // the foil at z = -0.3 m surfaces
+  placed = appendages::PlaceHydrofoil(Foil(-0.3), raised, true);
+  ASSERT_FALSE(placed.ok());
+  EXPECT_NE(placed.status().message().find("hydrofoil tfoil: at heave 0.3 m"), std::string::npos) << placed.status();
   f = Foil(-0.3);
   f.geometry.y_m = 0.1;  // a fin pair reaching the centreline
   placed = appendages::PlaceHydrofoil(f, {}, true);
@@ -317,6 +333,23 @@ TEST_F(HydrofoilOnHullTest, BadFoilsAreRefused) {
   EXPECT_NE(cut.message().find("lies inside the hull"), std::string::npos) << cut;
   EXPECT_TRUE(appendages::CheckHydrofoilClearsHull(Foil(-0.3), *wetted_).ok());
   EXPECT_TRUE(appendages::CheckHydrofoilClearsHull(Foil(-0.7), *wetted_).ok());
+  // With a dry transom, a foil in the hollow behind it and above its edge is refused.
+  const appendages::TransomReference transom{-0.9, -0.1, 0.18, 1.8};
+  appendages::Hydrofoil aft = Foil(-0.06);
+  aft.geometry.x_m = -1.0;
+  aft.geometry.span_m = 0.1;
+  const absl::Status dry = appendages::CheckHydrofoilClearsTransomHollow(aft, transom);
+  EXPECT_EQ(dry.code(), absl::StatusCode::kInvalidArgument) << dry;
+  EXPECT_NE(dry.message().find("dry hollow"), std::string::npos) << dry;
+  EXPECT_TRUE(appendages::CheckHydrofoilClearsTransomHollow(Foil(-0.3), transom).ok());
+  // Too many panels in all.
+  appendages::AppendageSet set;
+  f = Foil(-0.3);
+  f.geometry.chordwise_panels = 40;
+  f.geometry.spanwise_panels = 40;
+  set.foils = {f};
+  const absl::Status many = set.Validate();
+  EXPECT_NE(many.message().find("6480 panels in all"), std::string::npos) << many;
 }
 
 }  // namespace

@@ -242,6 +242,17 @@ TEST(SeakeepingRegularWaveTest, RunWithAHydrofoilMatchesItsRao) {
   ASSERT_TRUE(model.ok()) << model.status();
   ASSERT_TRUE((*model)->transom_flow());
   ASSERT_TRUE((*model)->transom_hydrodynamics()->has_foils());
+  {  // the foil is in the model: it adds heave damping. Lifting-line estimate of its quasi-steady
+     // damping 1/2 rho U S 2 pi AR / (AR + 2) = 213 kg/s; measured +104 kg/s at omega_e 7 rad/s
+     // (the unsteady lift and the hull's interaction lower it); bound: a quarter of the estimate.
+    const double u = wigley.tables->options().speed_m_s, we = 7.0, ar = 4.0;
+    const double estimate = 0.5 * 1000.0 * u * 0.5 * 0.125 * 2.0 * kPi * ar / (ar + 2.0);
+    const double b_foil = bem::RadiationCoefficientsFromImpulse((*model)->radiation(), {we}, bem::kDefaultTaperFraction).damping[0](2, 2);
+    const double b_bare = bem::RadiationCoefficientsFromImpulse(wigley.model->radiation(), {we}, bem::kDefaultTaperFraction).damping[0](2, 2);
+    std::printf("B33 at omega_e %.0f rad/s: %.1f kg/s with the foil, %.1f without (estimate of the foil's %.0f)\n", we,
+                b_foil, b_bare, estimate);
+    EXPECT_GT(b_foil - b_bare, 0.25 * estimate);
+  }
   std::printf("Wigley III Fn 0.3 head seas with a hydrofoil, a = %.3f m: run / RAO (heave, pitch)\n", kAmplitude);
   CompareRunsWithRaos(**model, wigley.hydrostatics, kL, kAmplitude, {1.0, 1.25, 1.5, 2.0},
                       {FroudeKrylovModel::kLinear});

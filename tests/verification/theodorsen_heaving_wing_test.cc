@@ -6,8 +6,9 @@
 // so L / (L_qs) = C(k) + i k / 2 with L_qs = -2 pi rho U b h' the quasi-steady lift of the
 // same effective incidence -h'/U. The solver's counterpart: its harmonic solution
 // (SolveHarmonic, the periodic state of the march) for the body condition d phi/dn = h' n_z,
-// lift by the unsteady Kutta-Joukowski form (core/lifting/thin_wing_lift.h), divided by
-// i w times its own steady lift under d phi/dn = n_z (w = 0, same wing): the ratio R(k), 1 at
+// lift by the unsteady Kutta-Joukowski form (core/lifting/thin_wing_lift.h), per unit h' (the
+// condition n_z), divided by its own steady lift under that condition (w = 0, same wing): the
+// ratio R(k), 1 at
 // k = 0 on every wing. A finite wing is 3D, so R tends to Theodorsen's value as the aspect
 // ratio grows; the test follows R over AR 24, 48, 100 and extrapolates linearly in 1/AR.
 // Unbounded fluid (no free surface: the deep-submergence limit), NACA 0002 sections. The same
