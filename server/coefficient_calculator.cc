@@ -58,19 +58,21 @@ absl::StatusOr<v1::Coefficients> CoefficientCalculator::Compute(
   // (core/motion/transom_radiation.h), as the runs use it.
   std::optional<motion::TransomModel> transom;
   std::optional<bem::RadiationImpulseResponse> source_route;
+  mesh::Attitude attitude;  // the tables'
+  attitude.heave_m = prepared->key.heave_m;
+  attitude.trim_rad = prepared->key.trim_rad;
+  appendages::PlacedHydrofoils foils;
   if (hull->hull.transom().model_on() || !hull->appendages.foils.empty()) {
     absl::StatusOr<bem::RadiationImpulseResponse> source =
         bem::ComputeRadiationImpulseResponse(*prepared->tables);
     if (!source.ok()) return source.status();
     source_route = *std::move(source);
-    mesh::Attitude attitude;
-    attitude.heave_m = prepared->key.heave_m;
-    attitude.trim_rad = prepared->key.trim_rad;
-    absl::StatusOr<std::vector<lifting::RectangularFoil>> foils = FoilsAtAttitude(*hull, attitude);
-    if (!foils.ok()) return foils.status();
+    absl::StatusOr<appendages::PlacedHydrofoils> placed = FoilsAtAttitude(*hull, attitude);
+    if (!placed.ok()) return placed.status();
+    foils = *std::move(placed);
     absl::StatusOr<std::optional<motion::TransomModel>> t = motion::TransomModelIfAny(
         *prepared->tables, SurfaceAtAttitude(*hull, attitude), *source_route,
-        motion::SeakeepingModelOptions{}.transom_waterline_snap, /*steps=*/0, cancel, *foils,
+        motion::SeakeepingModelOptions{}.transom_waterline_snap, /*steps=*/0, cancel, foils.wings,
         hull->hull.transom().model_on());
     if (!t.ok()) return t.status();
     if (t->has_value()) {
@@ -96,23 +98,17 @@ absl::StatusOr<v1::Coefficients> CoefficientCalculator::Compute(
   ToProto(*coefficients, &out);
   // The hydrofoils' deflection forces (control derivatives) on the radiation grid.
   if (transom && transom->flow->has_foils()) {
-    const std::vector<appendages::Hydrofoil>& foils = hull->appendages.foils;
-    // FoilsAtAttitude gives one wing per foil on a half hull, two (the fins) on a full one.
-    const int wings_per_foil = hull->surface.symmetry().about_y0 ? 1 : 2;
-    mesh::Attitude attitude;
-    attitude.heave_m = prepared->key.heave_m;
-    attitude.trim_rad = prepared->key.trim_rad;
-    int wing = 0;
-    for (const appendages::Hydrofoil& f : foils) {
+    for (std::size_t i = 0; i < hull->appendages.foils.size(); ++i) {
+      const appendages::Hydrofoil& f = hull->appendages.foils[i];
       v1::DeflectionForce* d = out.add_deflection();
       d->set_foil(f.name);
-      const int wings = f.geometry.y_m > 0.0 ? wings_per_foil : 1;
       const Eigen::Vector3d pivot = mesh::BodyToEarth(attitude, Eigen::Vector3d(f.geometry.x_m, 0.0, f.geometry.z_m));
       for (const double w : coefficients->radiation.omega_e_rad_s) {
         if (bem::IsCancelled(cancel)) return absl::CancelledError("coefficients: cancelled in the hydrofoil deflection forces");
         bem::Vector6cd total = bem::Vector6cd::Zero();
-        for (int k = 0; k < wings; ++k) {
-          absl::StatusOr<bem::Vector6cd> one = transom->flow->DeflectionForce(wing + k, pivot, w);
+        for (std::size_t k = 0; k < foils.wings.size(); ++k) {  // its wings (a fin pair's fins)
+          if (foils.owner[k] != static_cast<int>(i)) continue;
+          absl::StatusOr<bem::Vector6cd> one = transom->flow->DeflectionForce(static_cast<int>(k), pivot, w);
           if (!one.ok()) return one.status();
           total += *one;
         }
@@ -123,7 +119,6 @@ absl::StatusOr<v1::Coefficients> CoefficientCalculator::Compute(
           c->add_im(total(q).imag());
         }
       }
-      wing += wings;
     }
   }
   return out;

@@ -73,9 +73,9 @@ absl::StatusOr<std::shared_ptr<const motion::SeakeepingModel>> CoreRunExecutor::
   model_options.transom_model = hull.hull.transom().model_on();
   model_options.cancel = cancel;
   // The hull's hydrofoils ride with it, in the source-doublet problem of the radiation.
-  absl::StatusOr<std::vector<lifting::RectangularFoil>> foils = FoilsAtAttitude(hull, attitude);
+  absl::StatusOr<appendages::PlacedHydrofoils> foils = FoilsAtAttitude(hull, attitude);
   if (!foils.ok()) return foils.status();
-  model_options.foils = *std::move(foils);
+  model_options.foils = std::move(foils->wings);
   absl::StatusOr<std::shared_ptr<const motion::SeakeepingModel>> model =
       motion::SeakeepingModel::Create(*prepared.tables, SurfaceAtAttitude(hull, attitude),
                                       *hydrostatics, model_options);

@@ -80,16 +80,8 @@ mesh::PanelMesh SurfaceAtAttitude(const StoredHull& hull, const mesh::Attitude& 
                                   Eigen::Vector3d(0.0, 0.0, attitude.heave_m), symmetry);
 }
 
-absl::StatusOr<std::vector<lifting::RectangularFoil>> FoilsAtAttitude(const StoredHull& hull,
-                                                                     const mesh::Attitude& attitude) {
-  std::vector<lifting::RectangularFoil> out;
-  for (const appendages::Hydrofoil& f : hull.appendages.foils) {
-    absl::StatusOr<std::vector<lifting::RectangularFoil>> placed =
-        appendages::PlaceHydrofoil(f, attitude, hull.surface.symmetry().about_y0);
-    if (!placed.ok()) return placed.status();
-    for (lifting::RectangularFoil& w : *placed) out.push_back(std::move(w));
-  }
-  return out;
+absl::StatusOr<appendages::PlacedHydrofoils> FoilsAtAttitude(const StoredHull& hull, const mesh::Attitude& attitude) {
+  return appendages::PlaceHydrofoils(hull.appendages.foils, attitude, hull.surface.symmetry().about_y0);
 }
 
 mesh::MassProperties PlacedMassProperties(const mesh::MassProperties& mass,

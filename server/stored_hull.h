@@ -12,7 +12,7 @@
 #include "core/bem/memory_table_file.h"
 #include "core/mesh/attitude.h"
 #include "core/mesh/hydrostatics.h"
-#include "core/lifting/rectangular_foil.h"
+#include "core/appendages/hydrofoil.h"
 #include "core/mesh/panel_mesh.h"
 #include "seaway/v1/hull.pb.h"
 #include "storage/hull_store.h"
@@ -52,10 +52,9 @@ absl::StatusOr<mesh::Hydrostatics> StoredHydrostatics(const StoredHull& hull);
 //     with those mass properties; mass_assumed as recorded.
 mesh::PanelMesh SurfaceAtAttitude(const StoredHull& hull, const mesh::Attitude& attitude);
 // The hull's hydrofoils panelled and placed with it at `attitude` (appendages/hydrofoil.h
-// PlaceHydrofoil, for the y symmetry of its surface): the foils of SeakeepingModelOptions and
-// TransomModelIfAny. Empty without hydrofoils. Errors: PlaceHydrofoil's.
-absl::StatusOr<std::vector<lifting::RectangularFoil>> FoilsAtAttitude(const StoredHull& hull,
-                                                                     const mesh::Attitude& attitude);
+// PlaceHydrofoils, for the y symmetry of its surface): the wings are the foils of
+// SeakeepingModelOptions and TransomModelIfAny. Empty without hydrofoils. Errors: its.
+absl::StatusOr<appendages::PlacedHydrofoils> FoilsAtAttitude(const StoredHull& hull, const mesh::Attitude& attitude);
 mesh::MassProperties PlacedMassProperties(const mesh::MassProperties& mass,
                                           const mesh::Attitude& attitude);
 absl::StatusOr<mesh::Hydrostatics> HydrostaticsAtAttitude(const StoredHull& hull,

@@ -18,17 +18,21 @@ absl::Status AppendageSet::Validate() const {
     return absl::InvalidArgumentError(absl::StrFormat(
         "appendages: %d given, at most %d allowed", items.size() + foils.size(), kMaxAppendages));
   }
+  // Names: channel names (runs), unique over the items and the foils.
   std::set<std::string> names;
+  auto check_name = [&names](const char* kind, std::size_t i, const std::string& name) {
+    if (!analysis::IsValidChannelName(name)) {
+      return absl::InvalidArgumentError(absl::StrFormat(
+          "%s %d: name \"%s\" must be 1-32 characters of [A-Za-z0-9_]", kind, i + 1, name));
+    }
+    if (!names.insert(name).second) {
+      return absl::InvalidArgumentError(absl::StrFormat("%s %d: name \"%s\" is used twice", kind, i + 1, name));
+    }
+    return absl::OkStatus();
+  };
   for (std::size_t i = 0; i < foils.size(); ++i) {
     const Hydrofoil& f = foils[i];
-    if (!analysis::IsValidChannelName(f.name)) {
-      return absl::InvalidArgumentError(absl::StrFormat(
-          "hydrofoil %d: name \"%s\" must be 1-32 characters of [A-Za-z0-9_]", i + 1, f.name));
-    }
-    if (!names.insert(f.name).second) {
-      return absl::InvalidArgumentError(
-          absl::StrFormat("hydrofoil %d: name \"%s\" is used twice", i + 1, f.name));
-    }
+    if (absl::Status s = check_name("hydrofoil", i, f.name); !s.ok()) return s;
     const std::string owner = absl::StrFormat("hydrofoil %s", f.name);
     if (absl::Status s = ValidateHydrofoil(owner.c_str(), f.geometry); !s.ok()) return s;
   }
@@ -48,14 +52,7 @@ absl::Status AppendageSet::Validate() const {
   }
   for (std::size_t i = 0; i < items.size(); ++i) {
     const Appendage& a = items[i];
-    if (!analysis::IsValidChannelName(a.name)) {
-      return absl::InvalidArgumentError(absl::StrFormat(
-          "appendage %d: name \"%s\" must be 1-32 characters of [A-Za-z0-9_]", i + 1, a.name));
-    }
-    if (!names.insert(a.name).second) {
-      return absl::InvalidArgumentError(
-          absl::StrFormat("appendage %d: name \"%s\" is used twice", i + 1, a.name));
-    }
+    if (absl::Status s = check_name("appendage", i, a.name); !s.ok()) return s;
     const std::string owner = absl::StrFormat("appendage %s", a.name);
     absl::Status s = a.kind == AppendageKind::kTrimFlap
                          ? ValidateTrimFlap(owner.c_str(), a.flap, transom.beam_m)

@@ -107,6 +107,20 @@ absl::StatusOr<std::vector<lifting::RectangularFoil>> PlaceHydrofoil(const Hydro
   return out;
 }
 
+absl::StatusOr<PlacedHydrofoils> PlaceHydrofoils(const std::vector<Hydrofoil>& foils,
+                                                const mesh::Attitude& attitude, bool symmetric_half) {
+  PlacedHydrofoils out;
+  for (std::size_t i = 0; i < foils.size(); ++i) {
+    absl::StatusOr<std::vector<lifting::RectangularFoil>> placed = PlaceHydrofoil(foils[i], attitude, symmetric_half);
+    if (!placed.ok()) return placed.status();
+    for (lifting::RectangularFoil& w : *placed) {
+      out.wings.push_back(std::move(w));
+      out.owner.push_back(static_cast<int>(i));
+    }
+  }
+  return out;
+}
+
 namespace {
 
 // Whether the vertical ray from p downward crosses triangle (a, b, c) strictly below p. The ray

@@ -66,6 +66,15 @@ absl::StatusOr<std::vector<lifting::RectangularFoil>> PlaceHydrofoil(const Hydro
                                                                     const mesh::Attitude& attitude,
                                                                     bool symmetric_half);
 
+// Every foil of `foils` placed as PlaceHydrofoil does, in order: wings[k] belongs to
+// foils[owner[k]] (one wing per foil, two for a fin pair on a full body).
+struct PlacedHydrofoils {
+  std::vector<lifting::RectangularFoil> wings;
+  std::vector<int> owner;
+};
+absl::StatusOr<PlacedHydrofoils> PlaceHydrofoils(const std::vector<Hydrofoil>& foils,
+                                                const mesh::Attitude& attitude, bool symmetric_half);
+
 // InvalidArgument naming the foil and the point when a vertex of the foil, placed at attitude
 // zero (PlaceHydrofoil), lies inside the hull: a vertical ray from it downward crosses
 // hull_surface (the whole hull in the body frame, a y-symmetric half mirrored first; open at the

@@ -241,24 +241,16 @@ absl::StatusOr<Eigen::Vector2d> CalmWaterSteadyForce(const mesh::PanelMesh& wett
   so.quadratic_pressure = o.quadratic_pressure;
   so.transom_flow = o.transom_model || o.source_doublet_for_every_hull;
   if (UsesSourceDoublet(wetted, u, o)) {
-    // The foils at this attitude; each yields one wing on a half hull (the mirror fin implied).
-    std::vector<lifting::RectangularFoil> wings;
-    std::vector<int> owner;
-    for (std::size_t i = 0; i < o.appendages.foils.size(); ++i) {
-      absl::StatusOr<std::vector<lifting::RectangularFoil>> placed =
-          appendages::PlaceHydrofoil(o.appendages.foils[i], att, wetted.symmetry().about_y0);
-      if (!placed.ok()) return placed.status();
-      for (lifting::RectangularFoil& w : *placed) {
-        wings.push_back(std::move(w));
-        owner.push_back(static_cast<int>(i));
-      }
-    }
-    absl::StatusOr<TransomSteadyFlow> flow = SolveTransomSteadyFlow(wetted, att.heave_m, u, so, wings);
+    // The foils at this attitude (a fin pair's mirror fin implied on a half hull).
+    absl::StatusOr<appendages::PlacedHydrofoils> placed =
+        appendages::PlaceHydrofoils(o.appendages.foils, att, wetted.symmetry().about_y0);
+    if (!placed.ok()) return placed.status();
+    absl::StatusOr<TransomSteadyFlow> flow = SolveTransomSteadyFlow(wetted, att.heave_m, u, so, placed->wings);
     if (!flow.ok()) return flow.status();
     if (foil_force != nullptr) {
       foil_force->assign(o.appendages.foils.size(), Eigen::Vector2d::Zero());
-      for (std::size_t k = 0; k < wings.size(); ++k) {
-        (*foil_force)[static_cast<std::size_t>(owner[k])] += flow->foil_force[k];
+      for (std::size_t k = 0; k < placed->wings.size(); ++k) {
+        (*foil_force)[static_cast<std::size_t>(placed->owner[k])] += flow->foil_force[k];
       }
     }
     return Eigen::Vector2d(flow->heave_force_n, flow->pitch_moment_nm);
