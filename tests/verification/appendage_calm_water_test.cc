@@ -20,11 +20,11 @@
 #include <Eigen/LU>
 #include <gtest/gtest.h>
 
-#include "core/mesh/clip.h"
 #include "core/mesh/hydrostatics.h"
 #include "core/mesh/parametric/builtin_hull.h"
 #include "core/motion/calm_water.h"
 #include "tests/support/classic_wigley_afloat.h"
+#include "tests/support/heave_pitch_restoring.h"
 
 namespace seaway::motion {
 namespace {
@@ -61,15 +61,7 @@ TEST(AppendageCalmWaterTest, AFlapMovesTheEquilibriumByItsLoadOverTheRestoring) 
   EXPECT_EQ(load.name, "flap");
 
   // The restoring of the hull at the bare running attitude (earth-aligned clip, G placed with it).
-  absl::StatusOr<mesh::PanelMesh> running = mesh::ClipAtWaterplane(*hull, bare->running);
-  ASSERT_TRUE(running.ok()) << running.status();
-  absl::StatusOr<mesh::Hydrostatics> hr = mesh::ComputeHydrostatics(*running, ho, std::nullopt);
-  ASSERT_TRUE(hr.ok()) << hr.status();
-  mesh::MassProperties placed = mp;
-  placed.centre_of_gravity_m = mesh::BodyToEarth(bare->running, mp.centre_of_gravity_m);
-  mesh::ApplyMassProperties(placed, ho, *hr);
-  Eigen::Matrix2d c;
-  c << hr->restoring(2, 2), hr->restoring(2, 4), hr->restoring(4, 2), hr->restoring(4, 4);
+  const Eigen::Matrix2d c = test_support::HeavePitchRestoringAt(*hull, mp, ho, bare->running);
   const Eigen::Vector2d expected = c.partialPivLu().solve(Eigen::Vector2d(load.heave_force_n, load.pitch_moment_nm));
   const double d_heave = with->running.heave_m - bare->running.heave_m;
   const double d_trim = with->running.trim_rad - bare->running.trim_rad;

@@ -21,10 +21,10 @@
 #include <gtest/gtest.h>
 
 #include "core/appendages/hydrofoil.h"
-#include "core/mesh/clip.h"
 #include "core/mesh/hydrostatics.h"
 #include "core/motion/calm_water.h"
 #include "tests/support/classic_wigley_afloat.h"
+#include "tests/support/heave_pitch_restoring.h"
 
 namespace seaway::motion {
 namespace {
@@ -66,15 +66,7 @@ TEST(HydrofoilCalmWaterTest, AFoilMovesTheEquilibriumByItsLoadOverTheRestoring) 
   ASSERT_EQ(with->foil_loads.size(), 1u);
   const Eigen::Vector2d load = with->foil_loads[0];
 
-  absl::StatusOr<mesh::PanelMesh> running = mesh::ClipAtWaterplane(*hull, bare->running);
-  ASSERT_TRUE(running.ok()) << running.status();
-  absl::StatusOr<mesh::Hydrostatics> hr = mesh::ComputeHydrostatics(*running, ho, std::nullopt);
-  ASSERT_TRUE(hr.ok()) << hr.status();
-  mesh::MassProperties placed = mp;
-  placed.centre_of_gravity_m = mesh::BodyToEarth(bare->running, mp.centre_of_gravity_m);
-  mesh::ApplyMassProperties(placed, ho, *hr);
-  Eigen::Matrix2d c;
-  c << hr->restoring(2, 2), hr->restoring(2, 4), hr->restoring(4, 2), hr->restoring(4, 4);
+  const Eigen::Matrix2d c = test_support::HeavePitchRestoringAt(*hull, mp, ho, bare->running);
   const Eigen::Vector2d expected = c.partialPivLu().solve(load);
   const double d_heave = with->running.heave_m - bare->running.heave_m;
   const double d_trim = with->running.trim_rad - bare->running.trim_rad;
